@@ -1,0 +1,12 @@
+# pushgrasp::geometry — exact planar kernel, poses, SVG, meshes.
+add_library(pushgrasp_geometry
+  polygon_set.cpp
+  polygon_set_booleans.cpp   # heavy: CGAL Polygon_set_2 on EPECK
+  minkowski.cpp              # heavy: CGAL reduced convolution on EPECK
+  rigid_transform.cpp
+)
+add_library(pushgrasp::geometry ALIAS pushgrasp_geometry)
+target_include_directories(pushgrasp_geometry PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(pushgrasp_geometry
+  PUBLIC Eigen3::Eigen
+  PRIVATE CGAL::CGAL pushgrasp_warnings)

@@ -1,0 +1,21 @@
+find_package(GTest REQUIRED)
+find_package(rapidcheck REQUIRED)
+include(GoogleTest)
+
+# Fixed rapidcheck seed and case count, so CI runs are reproducible; override RC_PARAMS by hand to
+# explore (rapidcheck prints the seed and a reproduction string on failure).
+set(PUSHGRASP_RC_PARAMS "seed=20261212 max_success=100" CACHE STRING "rapidcheck parameters for ctest")
+
+# One executable per module and kind keeps link time down on two cores.
+function(pushgrasp_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main pushgrasp_warnings)
+  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST
+    PROPERTIES ENVIRONMENT "RC_PARAMS=${PUSHGRASP_RC_PARAMS};PUSHGRASP_DATA_DIR=${PROJECT_SOURCE_DIR}/data")
+endfunction()
+
+pushgrasp_test(geometry_unit_tests
+  SOURCES unit/geometry/polygon_set_test.cpp
+  LIBS pushgrasp::geometry)
