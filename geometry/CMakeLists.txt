@@ -4,6 +4,8 @@ add_library(pushgrasp_geometry
   polygon_set_booleans.cpp   # heavy: CGAL Polygon_set_2 on EPECK
   minkowski.cpp              # heavy: CGAL reduced convolution on EPECK
   rigid_transform.cpp
+  svg.cpp
+  mesh.cpp                   # CGAL constrained Delaunay (inexact kernel) for prism caps
 )
 add_library(pushgrasp::geometry ALIAS pushgrasp_geometry)
 target_include_directories(pushgrasp_geometry PUBLIC ${PROJECT_SOURCE_DIR})

@@ -84,12 +84,16 @@ PolygonSet PolygonSet::MinkowskiSum(const PolygonSet& other) const {
 PolygonSet PolygonSet::ErodedBy(const PolygonSet& k) const {
   if (k.IsEmpty()) throw std::invalid_argument("PolygonSet::ErodedBy: the structuring set K is empty");
   if (IsEmpty()) return {};
-  // x is removed iff x + k leaves P for some k in K. Such points x + k lie within Bounds(P) grown by
-  // K's extent, so the complement of P only matters inside that box.
+  // x survives iff x + K ⊆ P. Then x + k0 ∈ P for a vertex k0 of K, so x ∈ P - k0 (K need not
+  // contain the origin), and x + K misses the complement of P. For x ∈ P - k0, the points x + k
+  // lie within Bounds(P) grown by K's diameter, so the complement only matters inside that box.
   const Box2d bp = Bounds(), bk = k.Bounds();
-  const double reach = bk.min.cwiseAbs().cwiseMax(bk.max.cwiseAbs()).maxCoeff() + 1.0;
+  const double reach = 2 * bk.min.cwiseAbs().cwiseMax(bk.max.cwiseAbs()).maxCoeff() + 1.0;
   const PolygonSet box = Rectangle(bp.min - Vec2(reach, reach), bp.max + Vec2(reach, reach));
-  return Difference(box.Difference(*this).MinkowskiSum(k.Reflected()));
+  const internal::Vector minus_k0 = CGAL::ORIGIN - PolygonSetAccess::Polygons(k)[0].outer_boundary()[0];
+  const PolygonSet candidates = PolygonSetAccess::Make(
+      internal::MapVertices(PolygonSetAccess::Polygons(*this), [&](const Point& p) { return p + minus_k0; }));
+  return candidates.Difference(box.Difference(*this).MinkowskiSum(k.Reflected()));
 }
 
 PolygonSet PolygonSet::DilatedByDisk(double radius, Bound bound, int sides) const {
@@ -107,6 +111,15 @@ PolygonSet PolygonSet::ErodedByDisk(double radius, Bound bound, int sides) const
 }
 
 PolygonSet RotationSweepOuter(const PolygonSet& footprint, double theta_lo, double theta_hi, double tolerance) {
+  std::vector<Pwh> pieces;
+  for (const PolygonSet& piece : RotationSweepPiecesOuter(footprint, theta_lo, theta_hi, tolerance)) {
+    pieces.push_back(PolygonSetAccess::Polygons(piece)[0]);
+  }
+  return SumOfPieces(std::move(pieces));
+}
+
+std::vector<PolygonSet> RotationSweepPiecesOuter(const PolygonSet& footprint, double theta_lo, double theta_hi,
+                                                 double tolerance) {
   if (!footprint.IsConvexPolygon()) {
     throw std::invalid_argument("RotationSweepOuter: the footprint must be one convex polygon: " + footprint.Describe());
   }
@@ -118,7 +131,7 @@ PolygonSet RotationSweepOuter(const PolygonSet& footprint, double theta_lo, doub
   const Polygon& f = PolygonSetAccess::Polygons(footprint)[0].outer_boundary();
   double r_max = 0;
   for (const Point& v : f.vertices()) r_max = std::max(r_max, internal::ToVec2(v).norm());
-  if (r_max == 0) return footprint;
+  if (r_max == 0) return {footprint};
 
   // A vertex at radius r overshoots its arc by at most r (1/cos(step/2) - 1) at the tangent point.
   const double max_step = std::min(M_PI / 2, 2 * std::acos(1 / (1 + tolerance / r_max)));
@@ -133,7 +146,7 @@ PolygonSet RotationSweepOuter(const PolygonSet& footprint, double theta_lo, doub
     internal::ExactCosSin(r, &t.cos, &t.sin);
     rotations.push_back(t);
   }
-  std::vector<Pwh> pieces;
+  std::vector<PolygonSet> pieces;
   for (int j = 0; j < steps; ++j) {
     std::vector<Point> points;
     for (const Point& v : f.vertices()) {
@@ -147,9 +160,9 @@ PolygonSet RotationSweepOuter(const PolygonSet& footprint, double theta_lo, doub
     }
     Polygon hull;
     CGAL::convex_hull_2(points.begin(), points.end(), std::back_inserter(hull));
-    pieces.emplace_back(hull);
+    pieces.push_back(PolygonSetAccess::Make({Pwh(hull)}));
   }
-  return SumOfPieces(std::move(pieces));
+  return pieces;
 }
 
 }  // namespace pushgrasp::geometry

@@ -336,6 +336,18 @@ PolygonSet PolygonSet::ConvexHull() const {
   return PolygonSetAccess::Make({Pwh(hull)});
 }
 
+PolygonSet PolygonSet::ConvexHullOf(const std::vector<Vec2>& points) {
+  std::vector<Point> exact;
+  for (const Vec2& p : points) {
+    if (!p.allFinite()) throw InvalidGeometry("ConvexHullOf: non-finite point " + FormatPoint(p));
+    exact.push_back(internal::ToPoint(p));
+  }
+  Polygon hull;
+  CGAL::convex_hull_2(exact.begin(), exact.end(), std::back_inserter(hull));
+  if (hull.size() < 3) throw InvalidGeometry("ConvexHullOf: the points are collinear (zero area)");
+  return PolygonSetAccess::Make({Pwh(hull)});
+}
+
 std::vector<PolygonWithHoles2d> PolygonSet::ToDoubles() const {
   auto ring = [](const Polygon& p) {
     Ring2d r;

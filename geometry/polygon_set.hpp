@@ -60,6 +60,9 @@ class PolygonSet {
   /// True iff the set is one convex polygon without holes.
   bool IsConvexPolygon() const;
 
+  /// The union of many sets in one sweep (faster than repeated Union). Exact.
+  static PolygonSet UnionOf(const std::vector<PolygonSet>& sets);
+
   // Boolean operations (exact, regularised).
   PolygonSet Union(const PolygonSet& other) const;
   PolygonSet Intersection(const PolygonSet& other) const;
@@ -90,11 +93,14 @@ class PolygonSet {
 
   /// The convex hull (exact).
   PolygonSet ConvexHull() const;
+  /// The convex hull of points (exact). Throws InvalidGeometry if they are all collinear.
+  static PolygonSet ConvexHullOf(const std::vector<Vec2>& points);
   /// The Minkowski sum P ⊕ Q = { p + q } (exact). Convex pairs use an O(n + m) edge merge;
   /// other pairs CGAL's reduced convolution.
   PolygonSet MinkowskiSum(const PolygonSet& other) const;
-  /// The erosion P ⊖ K = { x : x + K ⊆ P } (exact), computed as P minus ((box - P) ⊕ -K).
-  /// Precondition: K non-empty.
+  /// The erosion P ⊖ K = { x : x + K ⊆ P } (exact), computed as (P - k0) minus
+  /// ((box - P) ⊕ -K) for a vertex k0 of K. K need not contain the origin. Precondition: K
+  /// non-empty.
   PolygonSet ErodedBy(const PolygonSet& k) const;
   /// Bound on P ⊕ disk(r): kOuter uses the circumscribed polygon (result contains the true
   /// offset), kInner the inscribed one (result inside it). r >= 0.
@@ -125,5 +131,9 @@ class PolygonSet {
 /// the true swept set is contained in the result. Preconditions: F convex, theta_lo <= theta_hi.
 PolygonSet RotationSweepOuter(const PolygonSet& footprint, double theta_lo, double theta_hi,
                               double tolerance = 2e-4);
+/// The convex pieces hull(R_j F, R_{j+1} F, T_j) of RotationSweepOuter, not yet united: summing
+/// a set with each convex piece takes the fast convex path.
+std::vector<PolygonSet> RotationSweepPiecesOuter(const PolygonSet& footprint, double theta_lo, double theta_hi,
+                                                 double tolerance = 2e-4);
 
 }  // namespace pushgrasp::geometry

@@ -60,6 +60,16 @@ PolygonSet PolygonSet::SymmetricDifference(const PolygonSet& other) const {
   return Apply(*this, other, [](CgalSet& s, const CgalSet& o) { s.symmetric_difference(o); });
 }
 
+PolygonSet PolygonSet::UnionOf(const std::vector<PolygonSet>& sets) {
+  std::vector<Pwh> all;
+  for (const PolygonSet& s : sets) {
+    const auto& polygons = PolygonSetAccess::Polygons(s);
+    all.insert(all.end(), polygons.begin(), polygons.end());
+  }
+  if (sets.size() == 1 || all.empty()) return sets.empty() ? PolygonSet() : sets[0];
+  return PolygonSetAccess::Make(internal::UnionOf(all));
+}
+
 namespace internal {
 
 std::vector<Pwh> UnionOf(const std::vector<Pwh>& polygons) {

@@ -1,0 +1,12 @@
+# pushgrasp::regions — SE(2)-sliced regions and the operators built on them. Goes through
+# PolygonSet only: no CGAL includes here, so these files compile fast.
+add_library(pushgrasp_regions
+  sliced_region.cpp
+  object_shape.cpp
+  uncertainty_region.cpp
+  workspace_volume.cpp
+  volume.cpp
+  goal_region.cpp
+)
+add_library(pushgrasp::regions ALIAS pushgrasp_regions)
+target_link_libraries(pushgrasp_regions PUBLIC pushgrasp::geometry PRIVATE pushgrasp_warnings)

@@ -17,5 +17,9 @@ function(pushgrasp_test name)
 endfunction()
 
 pushgrasp_test(geometry_unit_tests
-  SOURCES unit/geometry/polygon_set_test.cpp
+  SOURCES unit/geometry/polygon_set_test.cpp unit/geometry/svg_test.cpp unit/geometry/mesh_test.cpp
   LIBS pushgrasp::geometry)
+
+pushgrasp_test(geometry_property_tests
+  SOURCES property/geometry/polygon_set_properties.cpp
+  LIBS pushgrasp::geometry rapidcheck rapidcheck_gtest)

@@ -1,0 +1,45 @@
+#include "regions/goal_region.hpp"
+
+#include <stdexcept>
+
+namespace pushgrasp::regions {
+
+namespace {
+
+std::vector<ThetaInterval> GoalSlicing(const ObjectShape& shape, const GoalRegionOptions& options) {
+  if (options.slices < 1) throw std::invalid_argument("GoalRegionOptions: slices must be >= 1");
+  if (shape.IsRotationallySymmetric()) return {{-M_PI, M_PI}};
+  std::vector<ThetaInterval> slicing;
+  for (int i = 0; i < options.slices; ++i) {
+    const double lo = -M_PI + 2 * M_PI * i / options.slices;
+    const double hi = i + 1 == options.slices ? M_PI : -M_PI + 2 * M_PI * (i + 1) / options.slices;
+    slicing.push_back({lo, hi});
+  }
+  return slicing;
+}
+
+PolygonSet SweepOuter(const ObjectShape& shape, const ThetaInterval& t, double tolerance) {
+  return PolygonSet::UnionOf(
+      SweptFootprintPiecesOuter(shape.FootprintOuter(), t, shape.IsRotationallySymmetric(), tolerance));
+}
+
+}  // namespace
+
+SlicedRegion StablePosesInner(const ObjectShape& shape, const PolygonSet& support, const GoalRegionOptions& options) {
+  return GoalRegionInner(shape, {support, 0.0}, WorkspaceVolume(), options);
+}
+
+SlicedRegion GoalRegionInner(const ObjectShape& shape, const SupportSurface& surface, const WorkspaceVolume& ngr,
+                             const GoalRegionOptions& options) {
+  const PolygonSet blocked = ngr.AreaOverlapping(surface.z, surface.z + shape.height());
+  std::vector<Slice> slices;
+  for (const ThetaInterval& t : GoalSlicing(shape, options)) {
+    const PolygonSet sweep = SweepOuter(shape, t, options.tolerance);
+    PolygonSet xy = surface.area.ErodedBy(sweep);
+    if (!blocked.IsEmpty() && !xy.IsEmpty()) xy = xy.Difference(blocked.MinkowskiSum(sweep.Reflected()));
+    slices.push_back({t, std::move(xy)});
+  }
+  return SlicedRegion(std::move(slices));
+}
+
+}  // namespace pushgrasp::regions

@@ -1,0 +1,139 @@
+// Property tests of the exact region algebra: Boolean laws, Minkowski sums against independent
+// computations, equivariance and monotonicity, the containment fast path against Booleans.
+
+#include <gtest/gtest.h>
+#include <rapidcheck/gtest.h>
+
+#include "support/generators.hpp"
+
+namespace pushgrasp::geometry {
+namespace {
+
+using testing::GenConvexPolygon;
+using testing::GenPoint;
+using testing::GenPolygonSet;
+using testing::GenStarPolygon;
+using testing::StarPolygon;
+
+RC_GTEST_PROP(BooleanLaws, UnionContainsBothOperands, ()) {
+  const PolygonSet a = *GenPolygonSet(), b = *GenPolygonSet();
+  const PolygonSet u = a.Union(b);
+  RC_ASSERT(u.Contains(a));
+  RC_ASSERT(u.Contains(b));
+  u.CheckInvariants();
+}
+
+RC_GTEST_PROP(BooleanLaws, DifferenceIsDisjointFromSubtrahend, ()) {
+  const PolygonSet a = *GenPolygonSet(), b = *GenPolygonSet();
+  RC_ASSERT(a.Difference(b).Intersection(b).IsEmpty());
+  RC_ASSERT(!a.Difference(b).Intersects(b));
+}
+
+RC_GTEST_PROP(BooleanLaws, DeMorganWithinABoundingBox, ()) {
+  const PolygonSet a = *GenPolygonSet(), b = *GenPolygonSet();
+  const PolygonSet box = PolygonSet::Rectangle({-2, -2}, {2, 2});
+  RC_ASSERT(box.Difference(a.Union(b)) == box.Difference(a).Intersection(box.Difference(b)));
+  RC_ASSERT(box.Difference(a.Intersection(b)) == box.Difference(a).Union(box.Difference(b)));
+}
+
+RC_GTEST_PROP(BooleanLaws, DifferenceAndIntersectionPartitionExactly, ()) {
+  const PolygonSet a = *GenPolygonSet(), b = *GenPolygonSet();
+  RC_ASSERT(a.Difference(b).Union(a.Intersection(b)) == a);
+  // Areas add up too (rounded once each, so compare with a tolerance of a few ulps).
+  RC_ASSERT(std::abs(a.Difference(b).Area() + a.Intersection(b).Area() - a.Area()) <= 1e-14);
+}
+
+RC_GTEST_PROP(BooleanLaws, SymmetricDifferenceIsUnionMinusIntersection, ()) {
+  const PolygonSet a = *GenPolygonSet(), b = *GenPolygonSet();
+  RC_ASSERT(a.SymmetricDifference(b) == a.Union(b).Difference(a.Intersection(b)));
+}
+
+/// A small offset that is often zero: candidates touch the container's boundary exactly, or
+/// cross it by one grid step, or lie well off.
+rc::Gen<Vec2> GenNudge() {
+  return rc::gen::exec([] {
+    auto one = [] { return *rc::gen::element(0.0, 0.0, 0.0, 0x1p-12, -0x1p-12, 0x1p-6, -0x1p-6); };
+    return Vec2(one(), one());
+  });
+}
+
+RC_GTEST_PROP(Containment, FastPathAgreesWithDifference, ()) {
+  // A fan triangle of a star is a convex subset sharing an edge with its boundary; nudged, it
+  // may leave the set by one grid step. The container has other components and holes too.
+  const StarPolygon star = *GenStarPolygon();
+  const PolygonSet b = star.set.Union(*GenPolygonSet()).Difference(*GenPolygonSet(0.3));
+  const PolygonSet a = star.fan[*rc::gen::inRange<std::size_t>(0, star.fan.size())].Translated(*GenNudge());
+  RC_PRE(a.IsConvexPolygon());
+  const bool contained = b.Contains(a);
+  RC_CLASSIFY(contained);  // the report shows both outcomes occur
+  RC_ASSERT(contained == a.Difference(b).IsEmpty());
+}
+
+RC_GTEST_PROP(Containment, GeneralSetsAgreeWithDifference, ()) {
+  // Non-convex candidates (a star minus a piece, nudged) take the Boolean path.
+  const StarPolygon star = *GenStarPolygon();
+  const PolygonSet b = star.set.Union(*GenPolygonSet());
+  const PolygonSet a = star.set.Difference(*GenConvexPolygon(0.3)).Translated(*GenNudge());
+  const bool contained = b.Contains(a);
+  RC_CLASSIFY(contained);
+  RC_ASSERT(contained == a.Difference(b).IsEmpty());
+}
+
+RC_GTEST_PROP(Minkowski, ConvexSumEqualsHullOfVertexSums, ()) {
+  const PolygonSet a = *GenConvexPolygon(), b = *GenConvexPolygon();
+  const Ring2d ra = a.ToDoubles()[0].outer, rb = b.ToDoubles()[0].outer;
+  std::vector<Vec2> sums;
+  for (const Vec2& u : ra) {
+    for (const Vec2& v : rb) sums.push_back(u + v);  // exact: few-bit dyadics
+  }
+  RC_ASSERT(a.MinkowskiSum(b) == PolygonSet::ConvexHullOf(sums));
+}
+
+RC_GTEST_PROP(Minkowski, ReducedConvolutionEqualsUnionOfConvexPieceSums, ()) {
+  // Star polygons are non-convex: their fans are an independent convex decomposition, and
+  // A ⊕ B = union of (T_i ⊕ T'_j) over the pieces (each piece sum is a convex merge).
+  const StarPolygon a = *GenStarPolygon(), b = *GenStarPolygon();
+  std::vector<PolygonSet> piece_sums;
+  for (const PolygonSet& ta : a.fan) {
+    for (const PolygonSet& tb : b.fan) piece_sums.push_back(ta.MinkowskiSum(tb));
+  }
+  RC_ASSERT(a.set.MinkowskiSum(b.set) == PolygonSet::UnionOf(piece_sums));
+}
+
+RC_GTEST_PROP(Minkowski, TranslationEquivariance, ()) {
+  const PolygonSet a = *GenPolygonSet(), b = (*GenStarPolygon()).set;
+  const Vec2 t = *GenPoint();
+  RC_ASSERT(a.Translated(t).MinkowskiSum(b) == a.MinkowskiSum(b).Translated(t));
+}
+
+RC_GTEST_PROP(Minkowski, Monotonicity, ()) {
+  const PolygonSet a = *GenPolygonSet(), extra = *GenPolygonSet(), b = (*GenStarPolygon()).set;
+  const PolygonSet bigger = a.Union(extra);
+  RC_ASSERT(bigger.MinkowskiSum(b).Contains(a.MinkowskiSum(b)));
+}
+
+RC_GTEST_PROP(Erosion, ErosionThenDilationStaysInside, ()) {
+  // The morphological opening (P ⊖ K) ⊕ K is a subset of P.
+  const PolygonSet p = *GenPolygonSet(), k = (*GenConvexPolygon(0.2));
+  const PolygonSet eroded = p.ErodedBy(k);
+  RC_ASSERT(p.Contains(eroded.MinkowskiSum(k)));
+}
+
+RC_GTEST_PROP(Erosion, ErosionIsTheLargestSetWhoseSumFits, ()) {
+  // Dilating the complement's contribution back: P ⊖ K ⊇ Q for any Q with Q ⊕ K ⊆ P; take Q a
+  // small convex polygon and P = Q ⊕ K ∪ noise.
+  const PolygonSet q = *GenConvexPolygon(0.3), k = *GenConvexPolygon(0.2), noise = *GenPolygonSet();
+  const PolygonSet p = q.MinkowskiSum(k).Union(noise);
+  RC_ASSERT(p.ErodedBy(k).Contains(q));
+}
+
+RC_GTEST_PROP(RigidMotion, RotationRoundTripIsExact, ()) {
+  const PolygonSet a = *GenPolygonSet();
+  const double angle = *rc::gen::inRange(-3141, 3142) / 1000.0;
+  const RigidTransform2 x = RigidTransform2::FromPose(*testing::GenCoordinate(), *testing::GenCoordinate(), angle);
+  RC_ASSERT(a.Transformed(x).Transformed(x.Inverse()) == a);
+  RC_ASSERT(std::abs(a.Transformed(x).Area() - a.Area()) <= 1e-13);
+}
+
+}  // namespace
+}  // namespace pushgrasp::geometry
