@@ -10,6 +10,9 @@ namespace pushgrasp::regions {
 
 namespace {
 
+/// Endpoints closer than this after a frame change are the same endpoint (rounding, ~1e-15).
+constexpr double kEndpointSnap = 1e-13;
+
 std::string Format(const ThetaInterval& t) {
   std::ostringstream out;
   out.precision(17);
@@ -168,6 +171,13 @@ SlicedRegion SlicedRegion::ChangedFrame(const geometry::RigidTransform2& X_BA) c
       continue;
     }
     for (const ThetaInterval& t : WrapToCircle(s.theta.lo + shift, s.theta.hi + shift)) out.push_back({t, xy});
+  }
+  // Endpoints that were shared (including the two sides of the seam at +-pi) can come out a few
+  // ulps apart after the shift and the re-wrap; make them shared again. The move is far below
+  // kThetaSlack, which every bound covers.
+  std::sort(out.begin(), out.end(), [](const Slice& x, const Slice& y) { return x.theta.lo < y.theta.lo; });
+  for (std::size_t i = 0; i + 1 < out.size(); ++i) {
+    if (std::abs(out[i].theta.hi - out[i + 1].theta.lo) <= kEndpointSnap) out[i].theta.hi = out[i + 1].theta.lo;
   }
   return SlicedRegion(std::move(out));
 }

@@ -63,11 +63,13 @@ SlicedRegion UncertaintyRegionOuter(const ObjectShape& shape, const PoseGaussian
   if (shape.IsRotationallySymmetric()) return SlicedRegion::FullCircle(cross_section(1.0));
 
   const double half_width = e.sigma_theta > 0 ? std::min(k * e.sigma_theta, M_PI) : 1e-9;
-  const double width = 2 * half_width / o.slices;
+  // Cuts are computed once each, so neighbouring slices share bit-identical endpoints.
+  std::vector<double> cuts;
+  for (int i = 0; i <= o.slices; ++i) cuts.push_back(i == o.slices ? half_width : -half_width + 2 * half_width * i / o.slices);
   std::vector<Slice> slices;
   for (int i = 0; i < o.slices; ++i) {
     // Slice i covers dtheta in [a, b]; its largest cross-section is at the dtheta nearest 0.
-    const double a = -half_width + i * width, b = i + 1 == o.slices ? half_width : a + width;
+    const double a = cuts[i], b = cuts[i + 1];
     const double nearest = (a - kThetaSlack <= 0 && 0 <= b + kThetaSlack)
                                ? 0.0
                                : std::min(std::abs(a), std::abs(b)) - kThetaSlack;

@@ -23,3 +23,11 @@ pushgrasp_test(geometry_unit_tests
 pushgrasp_test(geometry_property_tests
   SOURCES property/geometry/polygon_set_properties.cpp
   LIBS pushgrasp::geometry rapidcheck rapidcheck_gtest)
+
+pushgrasp_test(regions_unit_tests
+  SOURCES unit/regions/soundness_test.cpp unit/regions/sliced_region_test.cpp
+  LIBS pushgrasp::regions)
+
+pushgrasp_test(regions_property_tests
+  SOURCES property/regions/sliced_region_properties.cpp
+  LIBS pushgrasp::regions rapidcheck rapidcheck_gtest)

@@ -1,0 +1,58 @@
+#pragma once
+/// Located diagnostics for untrusted input (scene files now, URDFs and meshes later), shared by
+/// every loader so that tools print them the same way (STYLE.md, Errors, rule 2). It sits in the
+/// bottom layer because every layer above has loaders.
+
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace pushgrasp::geometry {
+
+/// One problem found in an input: where it is and what is wrong.
+struct Diagnostic {
+  std::string file;
+  int line = 0;    ///< 1-based; 0 = unknown (the whole file)
+  int column = 0;  ///< 1-based; 0 = unknown
+  std::string message;
+
+  /// "file:line:column: error: message"; the column is omitted when 0, and line and column both
+  /// when line is 0 ("file: error: message").
+  std::string ToString() const {
+    std::string located = file;
+    if (line > 0) {
+      located += ":" + std::to_string(line);
+      if (column > 0) located += ":" + std::to_string(column);
+    }
+    return located + ": error: " + message;
+  }
+
+  friend bool operator==(const Diagnostic&, const Diagnostic&) = default;
+};
+
+/// Thrown by loaders of untrusted input with every problem they found (not just the first), in
+/// the order found. what() is the diagnostics' ToString() joined by newlines.
+class InputError : public std::runtime_error {
+ public:
+  /// Throws std::invalid_argument if `diagnostics` is empty: an input error must say what is wrong.
+  explicit InputError(std::vector<Diagnostic> diagnostics)
+      : std::runtime_error(Join(diagnostics)), diagnostics_(std::move(diagnostics)) {}
+
+  const std::vector<Diagnostic>& diagnostics() const { return diagnostics_; }
+
+ private:
+  static std::string Join(const std::vector<Diagnostic>& diagnostics) {
+    if (diagnostics.empty()) throw std::invalid_argument("InputError: no diagnostics given");
+    std::string joined;
+    for (const Diagnostic& d : diagnostics) {
+      if (!joined.empty()) joined += '\n';
+      joined += d.ToString();
+    }
+    return joined;
+  }
+
+  std::vector<Diagnostic> diagnostics_;
+};
+
+}  // namespace pushgrasp::geometry
