@@ -1,11 +1,24 @@
-// Minkowski sums, erosions, disk offsets and rotation sweeps. Instantiates CGAL's reduced
-// convolution on the exact kernel (heavy to compile); the convex fast path is hand-written.
+// Minkowski sums, erosions, disk offsets and rotation sweeps, built from exact convex sums and
+// one union each.
+//
+// We avoid CGAL's default minkowski_sum_2 (reduced convolution): in CGAL 5.5 (Debian 12) it can
+// drop holes of the result (CGAL issues #5830, #7339, fixed in 5.6); our property tests found
+// such a case. Instead, per pair of polygons:
+//  - both convex: a hand-written O(n + m) merge of the edge sequences;
+//  - neither has holes: CGAL's full convolution, which classifies faces by winding numbers
+//    (Union_of_cycles_2), not by the faulty point-in-face test;
+//  - a has holes h: a ⊕ b = (outer(a) ⊕ b) minus ⋃_h { x : x - b ⊆ h } = ... minus (h ⊖ -b),
+//    since a connected translate x - b that misses a lies outside outer(a) or inside one hole.
+// Erosions use P ⊖ K = (P - k0) minus ⋃_e (e ⊕ -K) over P's boundary edges e for convex K (each
+// e ⊕ -K is convex): a translate x + K with x + k0 in P leaves P only by crossing its boundary.
 
+#include <CGAL/Polygon_triangulation_decomposition_2.h>
 #include <CGAL/convex_hull_2.h>
 #include <CGAL/minkowski_sum_2.h>
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 
 #include "geometry/internal/exact.hpp"
@@ -62,38 +75,112 @@ PolygonSet SumOfPieces(std::vector<Pwh> pieces) {
   return PolygonSetAccess::Make(internal::UnionOf(pieces));
 }
 
+/// Convex pieces whose union is the set (the set's own polygons when they are convex).
+std::vector<Polygon> ConvexPieces(const std::vector<Pwh>& polygons) {
+  std::vector<Polygon> pieces;
+  for (const Pwh& p : polygons) {
+    if (IsConvexPwh(p)) {
+      pieces.push_back(p.outer_boundary());
+    } else {
+      CGAL::Polygon_triangulation_decomposition_2<internal::Kernel> decompose;
+      decompose(p, std::back_inserter(pieces));
+    }
+  }
+  return pieces;
+}
+
+/// Appends e ⊕ k (convex: the hull of e's endpoints translated by k's vertices) for every
+/// boundary edge e of p, outer and holes.
+void AppendEdgeStrips(const Pwh& p, const Polygon& k, std::vector<Pwh>* pieces) {
+  std::vector<Point> points;
+  auto strips_of = [&](const Polygon& ring) {
+    for (auto e = ring.edges_begin(); e != ring.edges_end(); ++e) {
+      points.clear();
+      for (const Point& kv : k.vertices()) {
+        points.push_back(e->source() + (kv - CGAL::ORIGIN));
+        points.push_back(e->target() + (kv - CGAL::ORIGIN));
+      }
+      Polygon hull;
+      CGAL::convex_hull_2(points.begin(), points.end(), std::back_inserter(hull));
+      pieces->emplace_back(hull);
+    }
+  };
+  strips_of(p.outer_boundary());
+  for (const Polygon& h : p.holes()) strips_of(h);
+}
+
+/// The erosion of one counter-clockwise ring's region by the convex pieces of b reflected:
+/// { x : x - b ⊆ ring }.
+PolygonSet ErodeRingByReflected(const Polygon& ring, const std::vector<Polygon>& b_pieces) {
+  std::optional<PolygonSet> result;
+  for (const Polygon& piece : b_pieces) {
+    // x - piece ⊆ ring  <=>  x ∈ ring ⊖ (-piece) = (ring + p0) minus ⋃_e (e ⊕ piece).
+    const internal::Vector p0 = piece[0] - CGAL::ORIGIN;
+    std::vector<Pwh> strips;
+    AppendEdgeStrips(Pwh(ring), piece, &strips);
+    const PolygonSet shifted = PolygonSetAccess::Make(internal::MapVertices({Pwh(ring)}, [&](const Point& v) { return v + p0; }));
+    const PolygonSet eroded = shifted.Difference(PolygonSetAccess::Make(internal::UnionOf(strips)));
+    result = result ? result->Intersection(eroded) : eroded;
+  }
+  return *result;
+}
+
+/// Appends the pieces of a ⊕ b (see the file comment for the three cases).
+void AppendPairSum(const Pwh& a, const Pwh& b, std::vector<Pwh>* pieces) {
+  if (IsConvexPwh(a) && IsConvexPwh(b)) {
+    pieces->emplace_back(internal::ConvexMinkowskiSum(a.outer_boundary(), b.outer_boundary()));
+  } else if (!a.has_holes() && !b.has_holes()) {
+    pieces->push_back(CGAL::minkowski_sum_by_full_convolution_2(a.outer_boundary(), b.outer_boundary()));
+  } else if (b.has_holes() && !a.has_holes()) {
+    AppendPairSum(b, a, pieces);
+  } else if (b.has_holes()) {
+    // Both have holes: split b into convex pieces (exact triangulation decomposition).
+    for (const Polygon& piece : ConvexPieces({b})) AppendPairSum(a, Pwh(piece), pieces);
+  } else {
+    std::vector<Pwh> outer_sum;
+    AppendPairSum(Pwh(a.outer_boundary()), b, &outer_sum);
+    const std::vector<Polygon> b_pieces = ConvexPieces({b});
+    std::vector<PolygonSet> unreachable;
+    for (Polygon hole : a.holes()) {
+      hole.reverse_orientation();  // holes are clockwise
+      unreachable.push_back(ErodeRingByReflected(hole, b_pieces));
+    }
+    const PolygonSet sum = PolygonSetAccess::Make(std::move(outer_sum)).Difference(PolygonSet::UnionOf(unreachable));
+    const auto& polygons = PolygonSetAccess::Polygons(sum);
+    pieces->insert(pieces->end(), polygons.begin(), polygons.end());
+  }
+}
+
 }  // namespace
 
 PolygonSet PolygonSet::MinkowskiSum(const PolygonSet& other) const {
-  const auto& as = PolygonSetAccess::Polygons(*this);
-  const auto& bs = PolygonSetAccess::Polygons(other);
-  if (as.empty() || bs.empty()) return {};
+  if (IsEmpty() || other.IsEmpty()) return {};
   std::vector<Pwh> pieces;
-  for (const Pwh& a : as) {
-    for (const Pwh& b : bs) {
-      if (IsConvexPwh(a) && IsConvexPwh(b)) {
-        pieces.emplace_back(internal::ConvexMinkowskiSum(a.outer_boundary(), b.outer_boundary()));
-      } else {
-        pieces.push_back(CGAL::minkowski_sum_2(a, b));
-      }
-    }
+  for (const Pwh& a : PolygonSetAccess::Polygons(*this)) {
+    for (const Pwh& b : PolygonSetAccess::Polygons(other)) AppendPairSum(a, b, &pieces);
   }
   return SumOfPieces(std::move(pieces));
 }
 
 PolygonSet PolygonSet::ErodedBy(const PolygonSet& k) const {
   if (k.IsEmpty()) throw std::invalid_argument("PolygonSet::ErodedBy: the structuring set K is empty");
-  if (IsEmpty()) return {};
-  // x survives iff x + K ⊆ P. Then x + k0 ∈ P for a vertex k0 of K, so x ∈ P - k0 (K need not
-  // contain the origin), and x + K misses the complement of P. For x ∈ P - k0, the points x + k
-  // lie within Bounds(P) grown by K's diameter, so the complement only matters inside that box.
-  const Box2d bp = Bounds(), bk = k.Bounds();
-  const double reach = 2 * bk.min.cwiseAbs().cwiseMax(bk.max.cwiseAbs()).maxCoeff() + 1.0;
-  const PolygonSet box = Rectangle(bp.min - Vec2(reach, reach), bp.max + Vec2(reach, reach));
-  const internal::Vector minus_k0 = CGAL::ORIGIN - PolygonSetAccess::Polygons(k)[0].outer_boundary()[0];
-  const PolygonSet candidates = PolygonSetAccess::Make(
-      internal::MapVertices(PolygonSetAccess::Polygons(*this), [&](const Point& p) { return p + minus_k0; }));
-  return candidates.Difference(box.Difference(*this).MinkowskiSum(k.Reflected()));
+  // P ⊖ (K1 ∪ K2) = (P ⊖ K1) ∩ (P ⊖ K2). For convex K: x survives iff x + K ⊆ P; then
+  // x + k0 ∈ P, so x ∈ P - k0, and x + K crosses no boundary edge e of P (x ∉ e ⊕ -K). K need
+  // not contain the origin.
+  std::optional<PolygonSet> result;  // the erosion is not inside P unless K contains the origin
+  for (const Polygon& piece : ConvexPieces(PolygonSetAccess::Polygons(k))) {
+    if (result && result->IsEmpty()) break;
+    const internal::Vector minus_k0 = CGAL::ORIGIN - piece[0];
+    Polygon reflected;
+    for (const Point& v : piece.vertices()) reflected.push_back(Point(-v.x(), -v.y()));
+    std::vector<Pwh> strips;
+    for (const Pwh& p : PolygonSetAccess::Polygons(*this)) AppendEdgeStrips(p, reflected, &strips);
+    const PolygonSet candidates = PolygonSetAccess::Make(
+        internal::MapVertices(PolygonSetAccess::Polygons(*this), [&](const Point& v) { return v + minus_k0; }));
+    const PolygonSet eroded = candidates.Difference(PolygonSetAccess::Make(internal::UnionOf(strips)));
+    result = result ? result->Intersection(eroded) : eroded;
+  }
+  return *result;
 }
 
 PolygonSet PolygonSet::DilatedByDisk(double radius, Bound bound, int sides) const {

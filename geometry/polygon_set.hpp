@@ -95,12 +95,14 @@ class PolygonSet {
   PolygonSet ConvexHull() const;
   /// The convex hull of points (exact). Throws InvalidGeometry if they are all collinear.
   static PolygonSet ConvexHullOf(const std::vector<Vec2>& points);
-  /// The Minkowski sum P ⊕ Q = { p + q } (exact). Convex pairs use an O(n + m) edge merge;
-  /// other pairs CGAL's reduced convolution.
+  /// The Minkowski sum P ⊕ Q = { p + q } (exact), pair by pair of polygons: convex pairs by an
+  /// O(n + m) edge merge, hole-free pairs by CGAL's full convolution, polygons with holes by
+  /// subtracting the hole erosions; one union at the end. (Not CGAL's reduced convolution,
+  /// which drops holes in CGAL 5.5: see minkowski.cpp.)
   PolygonSet MinkowskiSum(const PolygonSet& other) const;
-  /// The erosion P ⊖ K = { x : x + K ⊆ P } (exact), computed as (P - k0) minus
-  /// ((box - P) ⊕ -K) for a vertex k0 of K. K need not contain the origin. Precondition: K
-  /// non-empty.
+  /// The erosion P ⊖ K = { x : x + K ⊆ P } (exact): for each convex piece K_j of K,
+  /// (P - k0) minus ⋃_e (e ⊕ -K_j) over P's boundary edges, intersected over the pieces. K need
+  /// not contain the origin. Precondition: K non-empty.
   PolygonSet ErodedBy(const PolygonSet& k) const;
   /// Bound on P ⊕ disk(r): kOuter uses the circumscribed polygon (result contains the true
   /// offset), kInner the inscribed one (result inside it). r >= 0.

@@ -32,12 +32,13 @@ inline rc::Gen<Vec2> GenPoint(double range = 1.0) {
   return rc::gen::apply([](double x, double y) { return Vec2(x, y); }, GenCoordinate(range), GenCoordinate(range));
 }
 
-/// A convex polygon: the hull of a random triangle (side >= range/32, so the area is never zero,
+/// A convex polygon: the hull of a random triangle (side >= range/64, so the area is never zero,
 /// even when rapidcheck's size is 0) and 0..9 further random points.
 inline rc::Gen<PolygonSet> GenConvexPolygon(double range = 1.0) {
   return rc::gen::exec([range] {
     const Vec2 corner = *GenPoint(range);
-    const double size = std::ldexp(*rc::gen::inRange(32, 257), -8) * range / 8;
+    // Side in [range/64, range/8], snapped to the 2^-10 grid so every vertex stays dyadic.
+    const double size = std::max(0x1p-10, std::ldexp(std::round(range * *rc::gen::inRange(32, 257) / 2048 * 1024), -10));
     std::vector<Vec2> points{corner, corner + Vec2(size, 0), corner + Vec2(0, size)};
     const int extra = *rc::gen::inRange(0, 10);
     for (int i = 0; i < extra; ++i) points.push_back(*GenPoint(range));

@@ -100,6 +100,36 @@ RC_GTEST_PROP(Minkowski, ReducedConvolutionEqualsUnionOfConvexPieceSums, ()) {
   RC_ASSERT(a.set.MinkowskiSum(b.set) == PolygonSet::UnionOf(piece_sums));
 }
 
+RC_GTEST_PROP(Minkowski, PolygonWithHoleAgreesWithEdgeStripFormula, ()) {
+  // A star with a square hole at its centre (dyadic vertices, so ToDoubles is exact). Oracle, for
+  // convex B and a vertex b0 of B: A ⊕ B = (A + b0) ∪ ⋃_e hull(e ⊕ B) over A's boundary edges.
+  const StarPolygon star = *GenStarPolygon();
+  const double half = std::ldexp(*rc::gen::inRange(4, 33), -10);
+  const PolygonSet hole = PolygonSet::Rectangle(star.centre - Vec2(half, half), star.centre + Vec2(half, half));
+  RC_PRE(star.set.Contains(hole));
+  const PolygonSet a = star.set.Difference(hole);
+  const PolygonSet b = *GenConvexPolygon(0.2);
+  const Ring2d rb = b.ToDoubles()[0].outer;
+  std::vector<PolygonSet> pieces{a.Translated(rb[0])};
+  for (const PolygonWithHoles2d& polygon : a.ToDoubles()) {
+    std::vector<Ring2d> rings = polygon.holes;
+    rings.push_back(polygon.outer);
+    for (const Ring2d& ring : rings) {
+      for (std::size_t i = 0; i < ring.size(); ++i) {
+        std::vector<Vec2> points;
+        for (const Vec2& v : rb) {
+          points.push_back(ring[i] + v);
+          points.push_back(ring[(i + 1) % ring.size()] + v);
+        }
+        pieces.push_back(PolygonSet::ConvexHullOf(points));
+      }
+    }
+  }
+  const PolygonSet sum = a.MinkowskiSum(b);
+  RC_CLASSIFY(sum.ToDoubles()[0].holes.empty(), "hole filled");
+  RC_ASSERT(sum == PolygonSet::UnionOf(pieces));
+}
+
 RC_GTEST_PROP(Minkowski, TranslationEquivariance, ()) {
   const PolygonSet a = *GenPolygonSet(), b = (*GenStarPolygon()).set;
   const Vec2 t = *GenPoint();

@@ -177,6 +177,27 @@ TEST(PolygonSetTest, ErosionOfRectangleByDisk) {
   EXPECT_NEAR(inner.Area(), 0.9 * 0.5, 0.002);
 }
 
+TEST(PolygonSetTest, ErosionByASetAwayFromTheOrigin) {
+  // { x : x + K ⊆ P } is not inside P when K does not contain the origin.
+  const PolygonSet k = PolygonSet::FromRing({{5, 5}, {6, 5}, {5, 6}});
+  EXPECT_TRUE(PolygonSet::Rectangle({0, 0}, {10, 10}).ErodedBy(k) == PolygonSet::Rectangle({-5, -5}, {4, 4}));
+}
+
+TEST(PolygonSetTest, RegressionErosionKeepsTheComponentCgal55ConvolutionDropped) {
+  // Found by the property test Erosion.ErosionIsTheLargestSetWhoseSumFits (seed 1): CGAL 5.5's
+  // reduced convolution lost a hole of (box - P) ⊕ -K, so the erosion lost the component
+  // containing q. P ⊖ K must contain q because q ⊕ K ⊆ P.
+  const PolygonSet q = PolygonSet::FromRing({{-0.1328125, -0.11328125}, {-0.1064453125, -0.185546875}, {-0.1017578125, -0.185546875}});
+  const PolygonSet k = PolygonSet::FromRing(
+      {{-0.169921875, -0.109375}, {-0.1630859375, -0.15234375}, {-0.16455078125, -0.109375}, {-0.169921875, -0.10400390625}});
+  const PolygonSet noise = PolygonSet::FromRing({{-0.353759765625, -0.324462890625}, {-0.409912109375, -0.392822265625},
+                                                 {-0.33544921875, -0.447998046875}, {-0.31298828125, -0.438720703125},
+                                                 {-0.26611328125, -0.38671875}, {-0.3017578125, -0.23583984375}});
+  const PolygonSet p = q.MinkowskiSum(k).Union(noise);
+  EXPECT_TRUE(p.ErodedBy(k).Contains(q));
+  EXPECT_TRUE(p.Contains(p.ErodedBy(k).MinkowskiSum(k)));
+}
+
 TEST(PolygonSetTest, SelfIntersectionDetectedForErrorsInPolygonList) {
   try {
     PolygonSet::FromPolygons({{{{0, 0}, {1, 0}, {1, 1}}, {}}, {{{0, 0}, {1, 1}, {1, 0}, {0, 1}}, {}}});
