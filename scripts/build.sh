@@ -1,0 +1,21 @@
+#!/usr/bin/env bash
+# Configures and builds pushgrasp. Usage: scripts/build.sh [--sanitize]
+#   default     Release build in build/ (the CLI lands in build/bin/pushgrasp)
+#   --sanitize  AddressSanitizer + UBSan build in build-asan/
+# Warnings are errors in both, as in CI.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+build_dir=build
+flags=(-DCMAKE_BUILD_TYPE=Release -DPUSHGRASP_WERROR=ON)
+if [ "${1:-}" = "--sanitize" ]; then
+  build_dir=build-asan
+  # -O1 keeps CGAL usable under the sanitizers; NDEBUG stays off so CGAL's own checks run too.
+  flags=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" -DPUSHGRASP_SANITIZE=ON
+         -DPUSHGRASP_WERROR=ON)
+fi
+
+cmake -S . -B "$build_dir" -G Ninja "${flags[@]}" >/dev/null
+# Two parallel jobs: each CGAL translation unit needs up to 2.5 GB.
+cmake --build "$build_dir" -j 2
+echo "$build_dir"

@@ -1,0 +1,11 @@
+#!/usr/bin/env bash
+# Quick start, command 2: installs what is missing, builds, and runs the whole test suite
+# (unit, property, sampling-soundness and regression tests, plus a smoke run of the benchmarks).
+# Usage: scripts/test.sh [--sanitize]   (--sanitize: the ASan + UBSan build, as CI also runs)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+./scripts/install-deps.sh
+build_dir=$(./scripts/build.sh "$@" | tail -n 1)
+export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
+export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+ctest --test-dir "$build_dir" --output-on-failure -j 2
