@@ -35,8 +35,11 @@ if(PUSHGRASP_WERROR)
   target_compile_options(pushgrasp_warnings INTERFACE -Werror)
 endif()
 if(PUSHGRASP_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
-  add_link_options(-fsanitize=address,undefined)
+  # vptr is off: CGAL's arrangement iterators downcast halfedge/face bases by design
+  # (Arrangement_2_iterators.h), which UBSan's vptr check reports as a bad downcast.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize=vptr -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize=vptr)
 endif()
 if(PUSHGRASP_EXPENSIVE_CHECKS)
   add_compile_definitions(PUSHGRASP_EXPENSIVE_CHECKS=1)

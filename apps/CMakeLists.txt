@@ -1,1 +1,10 @@
+# The `pushgrasp` command line. The logic is the pushgrasp_cli library, so tests call it
+# in-process; the executable only forwards argv.
+add_library(pushgrasp_cli pushgrasp/cli.cpp)
+target_link_libraries(pushgrasp_cli
+  PUBLIC pushgrasp::planner
+  PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json pushgrasp_warnings)
+target_compile_definitions(pushgrasp_cli PRIVATE PUSHGRASP_VERSION="${PROJECT_VERSION}")
 
+add_executable(pushgrasp pushgrasp/main.cpp)
+target_link_libraries(pushgrasp PRIVATE pushgrasp_cli pushgrasp_warnings)

@@ -228,21 +228,10 @@ bool PwhContainsPoint(const Pwh& pwh, const Point& p) {
 
 /// a (convex, CCW) ⊆ set. If no boundary edge of `set` meets int(a), then int(a) lies wholly
 /// inside or wholly outside the set; an interior point of a (its vertex centroid) decides.
-bool ConvexPolygonInside(const Polygon& a, const std::vector<Pwh>& set) {
+bool ConvexPolygonInside(const Polygon& a, const internal::PolygonSetImpl& set) {
   const CGAL::Bbox_2 box = a.bbox();
-  auto ring_clear = [&](const Polygon& ring) {
-    for (auto e = ring.edges_begin(); e != ring.edges_end(); ++e) {
-      if (!CGAL::do_overlap(box, e->bbox())) continue;
-      if (SegmentMeetsConvexInterior(e->source(), e->target(), a)) return false;
-    }
-    return true;
-  };
-  for (const Pwh& pwh : set) {
-    if (!CGAL::do_overlap(box, pwh.outer_boundary().bbox())) continue;
-    if (!ring_clear(pwh.outer_boundary())) return false;
-    for (const Polygon& h : pwh.holes()) {
-      if (!ring_clear(h)) return false;
-    }
+  for (const internal::PolygonSetImpl::Edge& e : set.Edges()) {
+    if (CGAL::do_overlap(box, e.box) && SegmentMeetsConvexInterior(*e.source, *e.target, a)) return false;
   }
   FT sx = 0, sy = 0;
   for (const Point& p : a.vertices()) {
@@ -250,7 +239,7 @@ bool ConvexPolygonInside(const Polygon& a, const std::vector<Pwh>& set) {
     sy += p.y();
   }
   const Point centroid(sx / FT(static_cast<int>(a.size())), sy / FT(static_cast<int>(a.size())));
-  for (const Pwh& pwh : set) {
+  for (const Pwh& pwh : set.polygons) {
     if (PwhContainsPoint(pwh, centroid)) return true;
   }
   return false;
@@ -262,7 +251,7 @@ bool PolygonSet::Contains(const PolygonSet& other) const {
   std::vector<Pwh> rest;
   for (const Pwh& pwh : other.impl_->polygons) {
     if (!pwh.has_holes() && IsConvexRing(pwh.outer_boundary())) {
-      if (!ConvexPolygonInside(pwh.outer_boundary(), impl_->polygons)) return false;
+      if (!ConvexPolygonInside(pwh.outer_boundary(), *impl_)) return false;
     } else {
       rest.push_back(pwh);
     }

@@ -1,1 +1,10 @@
-
+# pushgrasp::planner — scenes and scene files, region reports; later the action library and
+# Reconfigure. yaml-cpp stays PRIVATE: no YAML type appears in a public header.
+add_library(pushgrasp_planner
+  scene.cpp
+  region_report.cpp
+)
+add_library(pushgrasp::planner ALIAS pushgrasp_planner)
+target_link_libraries(pushgrasp_planner
+  PUBLIC pushgrasp::regions
+  PRIVATE yaml-cpp pushgrasp_warnings)

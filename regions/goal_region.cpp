@@ -18,11 +18,6 @@ std::vector<ThetaInterval> GoalSlicing(const ObjectShape& shape, const GoalRegio
   return slicing;
 }
 
-PolygonSet SweepOuter(const ObjectShape& shape, const ThetaInterval& t, double tolerance) {
-  return PolygonSet::UnionOf(
-      SweptFootprintPiecesOuter(shape.FootprintOuter(), t, shape.IsRotationallySymmetric(), tolerance));
-}
-
 }  // namespace
 
 SlicedRegion StablePosesInner(const ObjectShape& shape, const PolygonSet& support, const GoalRegionOptions& options) {
@@ -34,9 +29,17 @@ SlicedRegion GoalRegionInner(const ObjectShape& shape, const SupportSurface& sur
   const PolygonSet blocked = ngr.AreaOverlapping(surface.z, surface.z + shape.height());
   std::vector<Slice> slices;
   for (const ThetaInterval& t : GoalSlicing(shape, options)) {
-    const PolygonSet sweep = SweepOuter(shape, t, options.tolerance);
-    PolygonSet xy = surface.area.ErodedBy(sweep);
-    if (!blocked.IsEmpty() && !xy.IsEmpty()) xy = xy.Difference(blocked.MinkowskiSum(sweep.Reflected()));
+    // The sweep is a union of convex pieces K_j. Eroding by a union is intersecting the
+    // erosions, and growing by it is uniting the sums, so each operation sees only convex K_j.
+    const std::vector<PolygonSet> pieces =
+        SweptFootprintPiecesOuter(shape.FootprintOuter(), t, shape.IsRotationallySymmetric(), options.tolerance);
+    PolygonSet xy = surface.area;
+    std::vector<PolygonSet> grown;
+    for (const PolygonSet& piece : pieces) {
+      xy = xy.Intersection(surface.area.ErodedBy(piece));
+      if (!blocked.IsEmpty()) grown.push_back(blocked.MinkowskiSum(piece.Reflected()));
+    }
+    if (!xy.IsEmpty() && !grown.empty()) xy = xy.Difference(PolygonSet::UnionOf(grown));
     slices.push_back({t, std::move(xy)});
   }
   return SlicedRegion(std::move(slices));

@@ -63,11 +63,12 @@ SlicedRegion UncertaintyRegionOuter(const ObjectShape& shape, const PoseGaussian
   if (shape.IsRotationallySymmetric()) return SlicedRegion::FullCircle(cross_section(1.0));
 
   const double half_width = e.sigma_theta > 0 ? std::min(k * e.sigma_theta, M_PI) : 1e-9;
+  const int count = e.sigma_theta > 0 ? o.slices : 1;  // a known orientation needs one slice
   // Cuts are computed once each, so neighbouring slices share bit-identical endpoints.
   std::vector<double> cuts;
-  for (int i = 0; i <= o.slices; ++i) cuts.push_back(i == o.slices ? half_width : -half_width + 2 * half_width * i / o.slices);
+  for (int i = 0; i <= count; ++i) cuts.push_back(i == count ? half_width : -half_width + 2 * half_width * i / count);
   std::vector<Slice> slices;
-  for (int i = 0; i < o.slices; ++i) {
+  for (int i = 0; i < count; ++i) {
     // Slice i covers dtheta in [a, b]; its largest cross-section is at the dtheta nearest 0.
     const double a = cuts[i], b = cuts[i + 1];
     const double nearest = (a - kThetaSlack <= 0 && 0 <= b + kThetaSlack)

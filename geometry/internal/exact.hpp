@@ -7,7 +7,10 @@
 #include <CGAL/Polygon_2.h>
 #include <CGAL/Polygon_with_holes_2.h>
 
+#include <CGAL/Bbox_2.h>
+
 #include <memory>
+#include <mutex>
 #include <vector>
 
 #include "geometry/polygon_set.hpp"
@@ -27,6 +30,35 @@ using Pwh = CGAL::Polygon_with_holes_2<Kernel>;
 /// counter-clockwise, holes clockwise (CGAL's Polygon_set_2 output convention).
 struct PolygonSetImpl {
   std::vector<Pwh> polygons;
+
+  /// A boundary edge with its (conservative, interval-based) bounding box.
+  struct Edge {
+    CGAL::Bbox_2 box;
+    const Point* source;
+    const Point* target;
+  };
+  /// Every boundary edge (outer and holes), computed once on first use: containment queries scan
+  /// these boxes instead of re-deriving them from lazy exact points each time.
+  const std::vector<Edge>& Edges() const {
+    std::call_once(edges_once_, [this] {
+      auto add_ring = [this](const Polygon& ring) {
+        for (std::size_t i = 0; i < ring.size(); ++i) {
+          const Point& a = ring[i];
+          const Point& b = ring[(i + 1) % ring.size()];
+          edges_.push_back({a.bbox() + b.bbox(), &a, &b});
+        }
+      };
+      for (const Pwh& pwh : polygons) {
+        add_ring(pwh.outer_boundary());
+        for (const Polygon& h : pwh.holes()) add_ring(h);
+      }
+    });
+    return edges_;
+  }
+
+ private:
+  mutable std::once_flag edges_once_;
+  mutable std::vector<Edge> edges_;
 };
 
 struct RigidTransformImpl {

@@ -1,0 +1,61 @@
+# The default table with a box to reach instead of a can: its orientation matters, so U and G
+# have many theta slices. Format: planner/README.md.
+name: box_goal
+support:
+  name: table
+  height: 0.75
+  polygon: [[-0.6, -0.4], [0.6, -0.4], [0.6, 0.4], [-0.6, 0.4]]
+objects:
+  - name: tea_box
+    type: box
+    dimensions: [0.10, 0.06, 0.20]
+    pose:
+      position: [0.0, 0.0, 0.75]
+      yaw: 0.3
+    sigma: [0.02, 0.02, 0.05]
+  - name: juice_box
+    type: box
+    dimensions: [0.10, 0.06, 0.20]
+    pose:
+      position: [0.20, 0.08]
+      yaw: 0.4
+    sigma: [0.01, 0.01, 0.05]
+  - name: cereal_box                # too large for the hand to grasp
+    type: box
+    dimensions: [0.20, 0.15, 0.25]
+    pose:
+      position: [-0.26, 0.16]
+      orientation: [0.0, 0.0, -0.0998334166, 0.9950041653]   # yaw -0.2
+    sigma: [0.01, 0.01, 0.05]
+  - name: can_2
+    type: cylinder
+    dimensions: [0.12, 0.033]
+    pose:
+      position: [0.04, 0.23]
+    sigma: [0.01, 0.01, 0.05]
+  - name: mug
+    type: cylinder
+    dimensions: [0.10, 0.04]
+    pose:
+      position: [-0.06, -0.21]
+    sigma: [0.01, 0.01, 0.05]
+  - name: dumbbell                  # heavy: pushing it is not an option
+    type: box
+    dimensions: [0.25, 0.08, 0.08]
+    pose:
+      position: [0.27, -0.19]
+      yaw: -0.5
+    sigma: [0.01, 0.01, 0.05]
+  - name: spice_jar
+    type: box
+    dimensions: [0.08, 0.08, 0.15]
+    pose:
+      position: [-0.42, -0.22]
+      yaw: 0.8
+    sigma: [0.01, 0.01, 0.05]
+goal:
+  object: tea_box
+options:
+  epsilon: 0.01
+  uncertainty_slices: 16
+  goal_slices: 36

@@ -1,0 +1,446 @@
+#include "planner/scene.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace pushgrasp::planner {
+namespace {
+
+namespace fs = std::filesystem;
+using geometry::Diagnostic;
+using geometry::InputError;
+
+fs::path DataDir() {
+  const char* env = std::getenv("PUSHGRASP_DATA_DIR");
+  return env != nullptr ? fs::path(env) : fs::path(PUSHGRASP_SOURCE_DATA_DIR);
+}
+
+std::string ReadText(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+/// A valid scene; the bad-input cases below edit it. Line numbers in the expectations refer to it.
+constexpr const char* kBase =
+    "name: test\n"                                                          // 1
+    "support:\n"                                                            // 2
+    "  name: table\n"                                                       // 3
+    "  height: 0.75\n"                                                      // 4
+    "  polygon: [[-0.5, -0.5], [0.5, -0.5], [0.5, 0.5], [-0.5, 0.5]]\n"     // 5
+    "objects:\n"                                                            // 6
+    "  - name: can\n"                                                       // 7
+    "    type: cylinder\n"                                                  // 8
+    "    dimensions: [0.12, 0.033]\n"                                       // 9
+    "    pose:\n"                                                           // 10
+    "      position: [0.0, 0.0]\n"                                          // 11
+    "  - name: box\n"                                                       // 12
+    "    type: box\n"                                                       // 13
+    "    dimensions: [0.1, 0.06, 0.2]\n"                                    // 14
+    "    pose:\n"                                                           // 15
+    "      position: [0.2, 0.1]\n"                                          // 16
+    "      yaw: 0.3\n"                                                      // 17
+    "    sigma: [0.01, 0.01, 0.05]\n"                                       // 18
+    "goal:\n"                                                               // 19
+    "  object: can\n";                                                      // 20
+
+/// kBase with the single occurrence of `from` replaced by `to`.
+std::string Edited(const std::string& from, const std::string& to) {
+  std::string text = kBase;
+  const std::size_t at = text.find(from);
+  if (at == std::string::npos || text.find(from, at + 1) != std::string::npos) {
+    ADD_FAILURE() << "'" << from << "' does not occur exactly once in the base scene";
+    return text;
+  }
+  return text.replace(at, from.size(), to);
+}
+
+/// The diagnostics ParseScene reports for `text` (empty if it loads).
+std::vector<Diagnostic> Problems(const std::string& text) {
+  try {
+    ParseScene(text, "test.yaml");
+  } catch (const InputError& e) {
+    return e.diagnostics();
+  }
+  return {};
+}
+
+std::string Joined(const std::vector<Diagnostic>& diagnostics) {
+  std::string joined;
+  for (const Diagnostic& d : diagnostics) joined += d.ToString() + "\n";
+  return joined;
+}
+
+TEST(Diagnostic, FormatsLocationParts) {
+  EXPECT_EQ((Diagnostic{"a.yaml", 3, 7, "bad"}).ToString(), "a.yaml:3:7: error: bad");
+  EXPECT_EQ((Diagnostic{"a.yaml", 3, 0, "bad"}).ToString(), "a.yaml:3: error: bad");
+  EXPECT_EQ((Diagnostic{"a.yaml", 0, 0, "bad"}).ToString(), "a.yaml: error: bad");
+}
+
+TEST(InputError, WhatJoinsAllDiagnostics) {
+  const InputError error({{"a.yaml", 1, 2, "first"}, {"a.yaml", 4, 0, "second"}});
+  EXPECT_STREQ(error.what(), "a.yaml:1:2: error: first\na.yaml:4: error: second");
+  EXPECT_EQ(error.diagnostics().size(), 2u);
+  EXPECT_THROW(InputError(std::vector<Diagnostic>{}), std::invalid_argument);
+}
+
+TEST(ParseScene, BaseSceneLoadsWithDefaults) {
+  const Scene scene = ParseScene(kBase, "test.yaml");
+  EXPECT_EQ(scene.name, "test");
+  EXPECT_EQ(scene.file, "test.yaml");
+  EXPECT_EQ(scene.support.name, "table");
+  EXPECT_DOUBLE_EQ(scene.support.height, 0.75);
+  ASSERT_EQ(scene.support.ring.size(), 4u);
+  EXPECT_DOUBLE_EQ(scene.support.area.Area(), 1.0);
+  ASSERT_EQ(scene.objects.size(), 2u);
+  EXPECT_EQ(scene.goal_object, "can");
+  EXPECT_EQ(&scene.GoalObject(), &scene.objects[0]);
+
+  const SceneObject& can = scene.objects[0];
+  EXPECT_EQ(can.line, 7);
+  EXPECT_EQ(can.shape.kind(), regions::ObjectShape::Kind::kCylinder);
+  EXPECT_DOUBLE_EQ(can.shape.radius(), 0.033);
+  EXPECT_DOUBLE_EQ(can.shape.height(), 0.12);
+  EXPECT_DOUBLE_EQ(can.estimate.theta, 0.0);
+  EXPECT_DOUBLE_EQ(can.estimate.sigma_x, kDefaultSigmaXy);
+  EXPECT_DOUBLE_EQ(can.estimate.sigma_y, kDefaultSigmaXy);
+  EXPECT_DOUBLE_EQ(can.estimate.sigma_theta, kDefaultSigmaTheta);
+
+  const SceneObject& box = scene.objects[1];
+  EXPECT_EQ(box.line, 12);
+  EXPECT_EQ(box.shape.kind(), regions::ObjectShape::Kind::kBox);
+  EXPECT_DOUBLE_EQ(box.shape.size_x(), 0.1);
+  EXPECT_DOUBLE_EQ(box.shape.size_y(), 0.06);
+  EXPECT_DOUBLE_EQ(box.shape.height(), 0.2);
+  EXPECT_DOUBLE_EQ(box.estimate.x, 0.2);
+  EXPECT_DOUBLE_EQ(box.estimate.y, 0.1);
+  EXPECT_DOUBLE_EQ(box.estimate.theta, 0.3);
+  EXPECT_DOUBLE_EQ(box.estimate.sigma_theta, 0.05);
+
+  EXPECT_DOUBLE_EQ(scene.options.epsilon, 0.01);
+  EXPECT_EQ(scene.options.uncertainty_slices, 16);
+  EXPECT_EQ(scene.options.goal_slices, 36);
+}
+
+TEST(ParseScene, OrientationQuaternionGivesYaw) {
+  // A yaw of 2.5 rad as the quaternion (0, 0, sin 1.25, cos 1.25); also a 3D position on the support.
+  const Scene scene = ParseScene(Edited("      yaw: 0.3\n", "      orientation: [0, 0, " + std::to_string(std::sin(1.25)) +
+                                                               ", " + std::to_string(std::cos(1.25)) + "]\n"),
+                                 "test.yaml");
+  EXPECT_NEAR(scene.objects[1].estimate.theta, 2.5, 1e-5);
+  const Scene on_support = ParseScene(Edited("[0.2, 0.1]", "[0.2, 0.1, 0.7500000004]"), "test.yaml");
+  EXPECT_DOUBLE_EQ(on_support.objects[1].estimate.x, 0.2);
+}
+
+TEST(ParseScene, YawIsWrapped) {
+  const Scene scene = ParseScene(Edited("yaw: 0.3", "yaw: 6.5"), "test.yaml");
+  EXPECT_NEAR(scene.objects[1].estimate.theta, 6.5 - 2 * M_PI, 1e-12);
+}
+
+TEST(ParseScene, OptionsAreRead) {
+  const Scene scene =
+      ParseScene(std::string(kBase) + "options:\n  epsilon: 0.05\n  uncertainty_slices: 8\n  goal_slices: 12\n", "t");
+  EXPECT_DOUBLE_EQ(scene.options.epsilon, 0.05);
+  EXPECT_EQ(scene.options.uncertainty_slices, 8);
+  EXPECT_EQ(scene.options.goal_slices, 12);
+  EXPECT_EQ(scene.options.Uncertainty().slices, 8);
+  EXPECT_EQ(scene.options.Goal().slices, 12);
+}
+
+TEST(LoadScene, DefaultScene) {
+  const Scene scene = LoadScene((DataDir() / "scenes/tabletop.yaml").string());
+  EXPECT_EQ(scene.name, "tabletop");
+  EXPECT_EQ(scene.support.name, "table");
+  EXPECT_DOUBLE_EQ(scene.support.height, 0.75);
+  EXPECT_NEAR(scene.support.area.Area(), 1.2 * 0.8, 1e-12);
+  EXPECT_EQ(scene.objects.size(), 7u);
+  EXPECT_EQ(scene.goal_object, "can");
+  const SceneObject& can = scene.GoalObject();
+  EXPECT_EQ(can.shape.kind(), regions::ObjectShape::Kind::kCylinder);
+  EXPECT_DOUBLE_EQ(can.shape.radius(), 0.033);
+  EXPECT_DOUBLE_EQ(can.shape.height(), 0.12);
+  EXPECT_DOUBLE_EQ(can.estimate.sigma_x, 0.02);
+  EXPECT_DOUBLE_EQ(can.estimate.sigma_y, 0.02);
+  EXPECT_DOUBLE_EQ(can.estimate.sigma_theta, 0.05);
+  for (const SceneObject& object : scene.objects) {
+    if (object.name == "cereal_box") {
+      EXPECT_NEAR(object.estimate.theta, -0.2, 1e-8);  // given as a quaternion
+      EXPECT_DOUBLE_EQ(object.shape.size_x(), 0.20);
+      EXPECT_DOUBLE_EQ(object.shape.size_y(), 0.15);
+    }
+    if (object.name != "can") {
+      EXPECT_DOUBLE_EQ(object.estimate.sigma_x, 0.01) << object.name;
+    }
+  }
+}
+
+TEST(LoadScene, BoxGoalScene) {
+  const Scene scene = LoadScene((DataDir() / "scenes/box_goal.yaml").string());
+  EXPECT_EQ(scene.name, "box_goal");
+  const SceneObject& goal = scene.GoalObject();
+  EXPECT_EQ(goal.name, "tea_box");
+  EXPECT_EQ(goal.shape.kind(), regions::ObjectShape::Kind::kBox);
+  EXPECT_DOUBLE_EQ(goal.shape.size_x(), 0.10);
+  EXPECT_DOUBLE_EQ(goal.shape.size_y(), 0.06);
+  EXPECT_DOUBLE_EQ(goal.shape.height(), 0.20);
+  EXPECT_DOUBLE_EQ(goal.estimate.theta, 0.3);
+}
+
+TEST(LoadScene, UnreadableFiles) {
+  const std::string missing = (DataDir() / "scenes/no_such_scene.yaml").string();
+  try {
+    LoadScene(missing);
+    FAIL() << "loaded a missing file";
+  } catch (const InputError& e) {
+    ASSERT_EQ(e.diagnostics().size(), 1u);
+    EXPECT_EQ(e.diagnostics()[0].ToString(), missing + ": error: cannot open the scene file: No such file or directory");
+  }
+  const std::string directory = (DataDir() / "scenes").string();
+  try {
+    LoadScene(directory);
+    FAIL() << "loaded a directory";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.diagnostics().at(0).ToString(), directory + ": error: cannot read the scene file: it is a directory");
+  }
+}
+
+TEST(LoadScene, FixtureDiagnosticsNameTheFile) {
+  const std::string path = std::string(PUSHGRASP_TEST_DATA_DIR) + "/scenes/unknown_field.yaml";
+  try {
+    LoadScene(path);
+    FAIL() << "loaded " << path;
+  } catch (const InputError& e) {
+    ASSERT_EQ(e.diagnostics().size(), 1u);
+    EXPECT_EQ(e.diagnostics()[0].ToString(),
+              path + ":11:5: error: objects[0]: unknown field 'colour' (allowed fields: name, type, dimensions, pose, sigma)");
+  }
+}
+
+// Full diagnostics for a few cases: file, line, column and text.
+TEST(ParseSceneErrors, FullDiagnosticText) {
+  EXPECT_EQ(Joined(Problems(Edited("    type: box\n", "    type: box\n    colour: red\n"))),
+            "test.yaml:14:5: error: objects[1]: unknown field 'colour' (allowed fields: name, type, dimensions, pose, "
+            "sigma)\n");
+  EXPECT_EQ(Joined(Problems(Edited("height: 0.75", "height: [0.75]"))),
+            "test.yaml:4:11: error: support.height: expected a number, got a sequence\n");
+  EXPECT_EQ(Joined(Problems(Edited("    dimensions: [0.1, 0.06, 0.2]\n", ""))),
+            "test.yaml:12:5: error: objects[1]: missing field 'dimensions'\n");
+  EXPECT_EQ(Joined(Problems(Edited("dimensions: [0.1, 0.06, 0.2]", "dimensions: [0.1, -0.06, 0.2]"))),
+            "test.yaml:14:23: error: objects[1].dimensions[1]: y must be > 0, got -0.06\n");
+  EXPECT_EQ(Joined(Problems(Edited("object: can", "object: mug"))),
+            "test.yaml:20:11: error: goal.object: no object named 'mug' (objects: can, box)\n");
+  EXPECT_EQ(Joined(Problems(Edited("[0.2, 0.1]", "[0.03, 0.0]"))),
+            "test.yaml:16:17: error: objects[1] 'box' overlaps objects[0] 'can' at their estimated poses\n");
+  // A misspelt key: the typo, with a suggestion, and the field it failed to give.
+  EXPECT_EQ(Joined(Problems(Edited("dimensions: [0.12, 0.033]", "dimension: [0.12, 0.033]"))),
+            "test.yaml:7:5: error: objects[0]: missing field 'dimensions'\n"
+            "test.yaml:9:5: error: objects[0]: unknown field 'dimension' (did you mean 'dimensions'?)\n");
+}
+
+struct BadCase {
+  const char* name;
+  std::string text;
+  int line;
+  const char* message;  // a substring of the diagnostic's message
+};
+
+TEST(ParseSceneErrors, EachProblemIsLocatedAndNamed) {
+  const std::vector<BadCase> cases = {
+      {"not a number", Edited("height: 0.75", "height: abc"), 4, "support.height: expected a number, got 'abc'"},
+      {"quoted number", Edited("height: 0.75", "height: \"0.75\""), 4,
+       "support.height: expected a number, got the quoted string '0.75'"},
+      {"infinite", Edited("height: 0.75", "height: .inf"), 4, "support.height: expected a finite number, got '.inf'"},
+      {"null value", Edited("height: 0.75", "height:"), 4, "support.height: expected a number, got nothing (null)"},
+      {"zero radius", Edited("[0.12, 0.033]", "[0.12, 0]"), 9, "objects[0].dimensions[1]: radius must be > 0, got 0"},
+      {"cylinder arity", Edited("[0.12, 0.033]", "[0.12]"), 9,
+       "objects[0].dimensions: a cylinder needs 2 dimensions [height, radius], got 1"},
+      {"box arity", Edited("[0.1, 0.06, 0.2]", "[0.1, 0.06, 0.2, 0.3]"), 14,
+       "objects[1].dimensions: a box needs 3 dimensions [x, y, z], got 4"},
+      {"dimension not a number", Edited("[0.1, 0.06, 0.2]", "[0.1, wide, 0.2]"), 14,
+       "objects[1].dimensions[1]: expected a number, got 'wide'"},
+      {"unknown type", Edited("type: box", "type: sphere"), 13,
+       "objects[1].type: unknown type 'sphere' (allowed: box, cylinder)"},
+      {"type not a scalar", Edited("type: box", "type: [box]"), 13, "objects[1].type: expected a type (box or cylinder)"},
+      {"duplicate name", Edited("- name: box", "- name: can"), 12,
+       "objects[1]: duplicate object name 'can' (first used by objects[0] at line 7)"},
+      {"duplicate field", Edited("    type: box\n", "    type: box\n    type: box\n"), 14,
+       "objects[1]: duplicate field 'type' (first given at line 13)"},
+      {"not about z", Edited("      yaw: 0.3\n", "      orientation: [0.6, 0.0, 0.0, 0.8]\n"), 17,
+       "objects[1].pose.orientation: not a rotation about z: x and y must be 0, got x = 0.6, y = 0"},
+      {"non-unit quaternion", Edited("      yaw: 0.3\n", "      orientation: [0, 0, 0.1, 0.9]\n"), 17,
+       "objects[1].pose.orientation: not a unit quaternion: its norm is 0.905539"},
+      {"quaternion arity", Edited("      yaw: 0.3\n", "      orientation: [0, 0, 1]\n"), 17,
+       "objects[1].pose.orientation: expected a quaternion [x, y, z, w], got 3 numbers"},
+      {"yaw and orientation", Edited("      yaw: 0.3\n", "      yaw: 0.3\n      orientation: [0, 0, 0, 1]\n"), 16,
+       "objects[1].pose: give either 'yaw' or 'orientation', not both"},
+      {"z off the support", Edited("[0.0, 0.0]", "[0.0, 0.0, 0.8]"), 11,
+       "objects[0].pose.position: z = 0.8 but objects rest on the support, at z = 0.75"},
+      {"position arity", Edited("[0.0, 0.0]", "[0.0]"), 11, "objects[0].pose.position: expected [x, y] or [x, y, z], got 1 number"},
+      {"missing position", Edited("      position: [0.2, 0.1]\n", ""), 16, "objects[1].pose: missing field 'position'"},
+      {"pose not a map", Edited("    pose:\n      position: [0.0, 0.0]\n", "    pose: 3\n"), 10,
+       "objects[0].pose: expected a map, got '3'"},
+      {"self-intersecting polygon", Edited("[[-0.5, -0.5], [0.5, -0.5], [0.5, 0.5], [-0.5, 0.5]]",
+                                           "[[-0.5, -0.5], [0.5, 0.5], [0.5, -0.5], [-0.5, 0.5]]"),
+       5, "support.polygon: invalid polygon: "},
+      {"two-point polygon", Edited("[[-0.5, -0.5], [0.5, -0.5], [0.5, 0.5], [-0.5, 0.5]]", "[[-0.5, -0.5], [0.5, -0.5]]"),
+       5, "support.polygon: invalid polygon: "},
+      {"polygon point arity", Edited("[0.5, 0.5], [-0.5", "[0.5, 0.5, 1], [-0.5"), 5,
+       "support.polygon[2]: expected a point [x, y], got 3 numbers"},
+      {"off the table", Edited("[0.2, 0.1]", "[0.47, 0.1]"), 16,
+       "objects[1] 'box': footprint at the estimated pose is not inside support 'table'"},
+      {"sigma zero", Edited("[0.01, 0.01, 0.05]", "[0.01, 0, 0.05]"), 18, "objects[1].sigma[1]: sigma_y must be > 0, got 0"},
+      {"sigma theta negative", Edited("[0.01, 0.01, 0.05]", "[0.01, 0.01, -1]"), 18,
+       "objects[1].sigma[2]: sigma_theta must be >= 0, got -1"},
+      {"sigma arity", Edited("[0.01, 0.01, 0.05]", "[0.01, 0.01]"), 18,
+       "objects[1].sigma: expected [sigma_x, sigma_y, sigma_theta], got 2 numbers"},
+      {"epsilon range", std::string(kBase) + "options:\n  epsilon: 1.5\n", 22, "options.epsilon: must be in (0, 0.5], got 1.5"},
+      {"slices not an integer", std::string(kBase) + "options:\n  goal_slices: 3.5\n", 22,
+       "options.goal_slices: expected an integer, got '3.5'"},
+      {"slices range", std::string(kBase) + "options:\n  uncertainty_slices: 0\n", 22,
+       "options.uncertainty_slices: must be in [1, 1000], got 0"},
+      {"unknown option", std::string(kBase) + "options:\n  tolerance: 1\n", 22,
+       "options: unknown field 'tolerance' (allowed fields: epsilon, uncertainty_slices, goal_slices)"},
+      {"unknown top-level field", std::string(kBase) + "robot: ur5\n", 21,
+       "unknown field 'robot' (allowed fields: name, support, objects, goal, options)"},
+      {"missing goal", Edited("goal:\n  object: can\n", ""), 1, "missing field 'goal'"},
+      {"objects not a sequence", Edited("objects:\n", "objects: 3\nunused:\n"), 6,
+       "objects: expected a sequence of objects, got '3'"},
+      {"non-scalar key", std::string(kBase) + "[a, b]: 1\n", 21, "expected a field name, got a sequence"},
+      {"empty name", Edited("- name: box", "- name: ''"), 12, "objects[1].name: expected a non-empty name"},
+      {"name with a newline", Edited("- name: box", "- name: \"bo\\nx\""), 12,
+       "objects[1].name: a name must not contain control characters, got 'bo\\nx'"},
+      {"name not UTF-8", Edited("- name: box", "- name: \"b\xc3x\""), 12, "objects[1].name: a name must be valid UTF-8"},
+      {"key with a tab", std::string(kBase) + "\"a\\tb\": 1\n", 21, "unknown field 'a\\x09b'"},
+      {"syntax error", Edited("[0.12, 0.033]", "[0.12, 0.033"), 10, "invalid YAML: end of sequence flow not found"},
+      {"top level not a map", "- a\n- b\n", 1, "expected a map of scene fields (name, support, objects, goal, options), got a sequence"},
+  };
+  for (const BadCase& c : cases) {
+    const std::vector<Diagnostic> problems = Problems(c.text);
+    const std::string all = Joined(problems);
+    bool found = false;
+    for (const Diagnostic& d : problems) {
+      found = found || (d.message.find(c.message) != std::string::npos && d.line == c.line);
+      EXPECT_EQ(d.file, "test.yaml") << c.name;
+    }
+    EXPECT_TRUE(found) << c.name << ": expected line " << c.line << ": " << c.message << "\ngot:\n" << all;
+  }
+}
+
+TEST(ParseSceneErrors, EmptyFileHasNoLocation) {
+  for (const std::string text : {"", "\n", "# only a comment\n", "~\n"}) {
+    EXPECT_EQ(Joined(Problems(text)), "test.yaml: error: the scene file is empty\n") << "'" << text << "'";
+  }
+}
+
+TEST(ParseSceneErrors, EveryProblemIsReportedInFileOrder) {
+  std::string text = Edited("height: 0.75", "height: high");
+  text.replace(text.find("type: box"), 9, "type: cube");
+  text.replace(text.find("object: can"), 11, "object: cup");
+  text += "options:\n  goal_slices: -1\n";
+  const std::vector<Diagnostic> problems = Problems(text);
+  ASSERT_EQ(problems.size(), 4u) << Joined(problems);
+  EXPECT_EQ(problems[0].line, 4);
+  EXPECT_NE(problems[0].message.find("support.height"), std::string::npos);
+  EXPECT_EQ(problems[1].line, 13);
+  EXPECT_NE(problems[1].message.find("unknown type 'cube'"), std::string::npos);
+  EXPECT_EQ(problems[2].line, 20);
+  EXPECT_NE(problems[2].message.find("no object named 'cup'"), std::string::npos);
+  EXPECT_EQ(problems[3].line, 22);
+  EXPECT_NE(problems[3].message.find("options.goal_slices"), std::string::npos);
+}
+
+TEST(ParseSceneErrors, FixtureWithSeveralProblems) {
+  const std::string path = std::string(PUSHGRASP_TEST_DATA_DIR) + "/scenes/several_problems.yaml";
+  try {
+    LoadScene(path);
+    FAIL() << "loaded " << path;
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              path + ":5:11: error: support.height: expected a number, got a sequence\n" + path +
+                  ":9:11: error: objects[0].type: unknown type 'sphere' (allowed: box, cylinder)\n" + path +
+                  ":15:17: error: objects[1].dimensions: a box needs 3 dimensions [x, y, z], got 2\n" + path +
+                  ":19:11: error: goal.object: no object named 'mug' (objects: can, box)");
+  }
+}
+
+TEST(ParseSceneErrors, OverlapAndOffTableFixture) {
+  const std::string path = std::string(PUSHGRASP_TEST_DATA_DIR) + "/scenes/overlapping.yaml";
+  try {
+    LoadScene(path);
+    FAIL() << "loaded " << path;
+  } catch (const InputError& e) {
+    ASSERT_EQ(e.diagnostics().size(), 2u) << e.what();
+    EXPECT_EQ(e.diagnostics()[0].ToString(),
+              path + ":17:17: error: objects[1] 'box' overlaps objects[0] 'can' at their estimated poses");
+    EXPECT_EQ(e.diagnostics()[1].ToString(),
+              path + ":22:17: error: objects[2] 'edge_can': footprint at the estimated pose is not inside support 'table'");
+  }
+}
+
+/// Parses `text` and fails the test unless it loads or throws an InputError whose diagnostics
+/// are located inside the text.
+void ExpectLoadsOrDiagnoses(const std::string& text, const std::string& what) {
+  const int lines = static_cast<int>(std::count(text.begin(), text.end(), '\n')) + 1;
+  try {
+    ParseScene(text, "fuzz.yaml");
+  } catch (const InputError& e) {
+    ASSERT_FALSE(e.diagnostics().empty()) << what;
+    for (const Diagnostic& d : e.diagnostics()) {
+      ASSERT_EQ(d.file, "fuzz.yaml") << what;
+      ASSERT_GE(d.line, 0) << what;
+      ASSERT_LE(d.line, lines + 1) << what << ": " << d.ToString();
+      ASSERT_FALSE(d.message.empty()) << what;
+      ASSERT_EQ(d.message.find('\n'), std::string::npos) << what << ": " << d.message;
+    }
+  } catch (const std::exception& e) {
+    FAIL() << what << ": unexpected " << e.what();
+  }
+}
+
+TEST(ParseSceneRobustness, EveryTruncationOfTheDefaultSceneLoadsOrDiagnoses) {
+  const std::string text = ReadText(DataDir() / "scenes/tabletop.yaml");
+  ASSERT_GT(text.size(), 500u);
+  for (std::size_t length = 0; length <= text.size(); ++length) {
+    ExpectLoadsOrDiagnoses(text.substr(0, length), "prefix of " + std::to_string(length) + " bytes");
+    if (HasFatalFailure()) return;
+  }
+}
+
+TEST(ParseSceneRobustness, CharacterMutationsLoadOrDiagnose) {
+  const std::string text = ReadText(DataDir() / "scenes/tabletop.yaml");
+  using namespace std::string_literals;
+  const std::string replacements = ":-[]{},#&*!|>'\"%@` \n\t0.e\0\xff"s;
+  for (std::size_t at = 0; at < text.size(); at += 11) {
+    for (const char c : replacements) {
+      std::string mutated = text;
+      mutated[at] = c;
+      ExpectLoadsOrDiagnoses(mutated, "byte " + std::to_string(at) + " set to " + std::to_string(int(c)));
+      if (HasFatalFailure()) return;
+    }
+    ExpectLoadsOrDiagnoses(std::string(text).erase(at, 1), "byte " + std::to_string(at) + " deleted");
+  }
+}
+
+TEST(ParseSceneRobustness, HostileDocuments) {
+  const std::vector<std::string> texts = {
+      std::string(10000, '['),                                   // deep nesting
+      "a: &x [*x]\n",                                            // alias to itself (undefined while parsed)
+      "name: &n test\nsupport: *n\nobjects: *n\ngoal: *n\n",     // aliases in the wrong places
+      "name: t\nsupport:\n  name: s\n  height: 0\n  polygon: [[0, 0], [1e300, 0], [0, 1e300]]\nobjects: []\ngoal: {object: x}\n",
+      "--- \n...\n--- \nname: two documents\n",
+      std::string("name: \0nul\n", 11),
+  };
+  for (std::size_t i = 0; i < texts.size(); ++i) ExpectLoadsOrDiagnoses(texts[i], "hostile document " + std::to_string(i));
+}
+
+}  // namespace
+}  // namespace pushgrasp::planner
