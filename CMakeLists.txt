@@ -37,8 +37,10 @@ endif()
 if(PUSHGRASP_SANITIZE)
   # vptr is off: CGAL's arrangement iterators downcast halfedge/face bases by design
   # (Arrangement_2_iterators.h), which UBSan's vptr check reports as a bad downcast.
+  # GCC 12 issues -Wmaybe-uninitialized false positives under ASan at -O1 (seen in std::regex
+  # and in CGAL's arrangements); the Release build keeps the warning.
   add_compile_options(-fsanitize=address,undefined -fno-sanitize=vptr -fno-omit-frame-pointer
-                      -fno-sanitize-recover=undefined)
+                      -fno-sanitize-recover=undefined -Wno-maybe-uninitialized)
   add_link_options(-fsanitize=address,undefined -fno-sanitize=vptr)
 endif()
 if(PUSHGRASP_EXPENSIVE_CHECKS)

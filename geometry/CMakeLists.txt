@@ -13,8 +13,3 @@ target_link_libraries(pushgrasp_geometry
   PUBLIC Eigen3::Eigen
   PRIVATE CGAL::CGAL pushgrasp_warnings)
 
-# GCC 12 reports -Wmaybe-uninitialized from inside CGAL's arrangement code at some optimisation
-# levels (seen at -O1 in the sanitizer build): false positives in third-party headers, silenced
-# for the translation units that instantiate them only.
-set_source_files_properties(polygon_set.cpp polygon_set_booleans.cpp minkowski.cpp
-  PROPERTIES COMPILE_OPTIONS "-Wno-maybe-uninitialized")

@@ -76,6 +76,9 @@ SlicedRegion::SlicedRegion(std::vector<Slice> slices) {
   std::sort(slices.begin(), slices.end(), [](const Slice& x, const Slice& y) { return x.theta.lo < y.theta.lo; });
   CheckSorted(slices, false);
   slices_ = std::move(slices);
+#if PUSHGRASP_EXPENSIVE_CHECKS
+  CheckInvariants();
+#endif
 }
 
 SlicedRegion SlicedRegion::FullCircle(PolygonSet xy) { return SlicedRegion({{{-M_PI, M_PI}, std::move(xy)}}); }

@@ -18,4 +18,3 @@ fi
 cmake -S . -B "$build_dir" -G Ninja "${flags[@]}" >/dev/null
 # Two parallel jobs: each CGAL translation unit needs up to 2.5 GB.
 cmake --build "$build_dir" -j 2
-echo "$build_dir"

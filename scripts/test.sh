@@ -5,7 +5,9 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/install-deps.sh
-build_dir=$(./scripts/build.sh "$@" | tail -n 1)
+./scripts/build.sh "$@"
+build_dir=build
+if [ "${1:-}" = "--sanitize" ]; then build_dir=build-asan; fi
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 ctest --test-dir "$build_dir" --output-on-failure -j 2

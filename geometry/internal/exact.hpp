@@ -91,7 +91,11 @@ struct PolygonSetAccess {
   static PolygonSet Make(std::vector<Pwh> polygons) {
     auto impl = std::make_shared<PolygonSetImpl>();
     impl->polygons = std::move(polygons);
-    return PolygonSet(std::move(impl));
+    PolygonSet result(std::move(impl));
+#if PUSHGRASP_EXPENSIVE_CHECKS
+    result.CheckInvariants();
+#endif
+    return result;
   }
   static const std::vector<Pwh>& Polygons(const PolygonSet& s) { return s.impl_->polygons; }
 };
