@@ -12,6 +12,8 @@
 
 #include <cmath>
 #include <cstdint>
+#include <stdexcept>
+#include <string>
 
 namespace pushgrasp::geometry {
 
@@ -22,6 +24,8 @@ class Rotation2 {
   /// Upper bound on |Angle() - requested angle| for Nearest(), and on the one-sided error of
   /// AtMost()/AtLeast() (radians). Two grid steps plus the error of double tan/atan.
   static constexpr double kAngleError = 1e-9;
+  /// Largest |angle| accepted (beyond it the reduction to quarter turns loses the error bound).
+  static constexpr double kMaxAngle = 1e6;
 
   /// The identity.
   Rotation2() = default;
@@ -64,6 +68,10 @@ class Rotation2 {
       : quarter_turns_(quarter_turns), tangent_numerator_(tangent_numerator) {}
 
   static Rotation2 FromAngle(double angle, Rounding rounding) {
+    if (!(std::abs(angle) <= kMaxAngle)) {
+      throw std::invalid_argument("Rotation2: angle must be finite with |angle| <= 1e6 rad, got " +
+                                  std::to_string(angle));
+    }
     const double quarters = std::round(angle / (M_PI / 2));
     const double rest = angle - quarters * (M_PI / 2);  // in [-pi/4, pi/4] up to rounding
     const double scaled = std::ldexp(std::tan(rest / 2), kTangentBits);

@@ -3,8 +3,16 @@
 namespace pushgrasp::regions {
 
 PolygonSet FootprintVolumeOuter(const ObjectShape& shape, const SlicedRegion& poses, double tolerance) {
-  return poses.SweptFootprintSumOuter(shape.FootprintOuter(), shape.IsRotationallySymmetric(), tolerance)
-      .Projection();
+  // One union over every (slice ⊕ convex sweep piece): the per-slice unions of
+  // SlicedRegion::SweptFootprintSumOuter would only be united again.
+  std::vector<PolygonSet> sums;
+  for (const Slice& s : poses.slices()) {
+    for (const PolygonSet& piece :
+         SweptFootprintPiecesOuter(shape.FootprintOuter(), s.theta, shape.IsRotationallySymmetric(), tolerance)) {
+      sums.push_back(s.xy.MinkowskiSum(piece));
+    }
+  }
+  return PolygonSet::UnionOf(sums);
 }
 
 WorkspaceVolume VolumeOuter(const ObjectShape& shape, const SlicedRegion& poses, double surface_z, double tolerance) {

@@ -17,7 +17,8 @@ function(pushgrasp_test name)
 endfunction()
 
 pushgrasp_test(geometry_unit_tests
-  SOURCES unit/geometry/polygon_set_test.cpp unit/geometry/svg_test.cpp unit/geometry/mesh_test.cpp
+  SOURCES unit/geometry/polygon_set_test.cpp unit/geometry/pose2_test.cpp unit/geometry/svg_test.cpp
+          unit/geometry/mesh_test.cpp
   LIBS pushgrasp::geometry)
 
 pushgrasp_test(geometry_property_tests
