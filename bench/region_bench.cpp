@@ -140,9 +140,11 @@ Scene BuildScene() {
   scene.table = PolygonSet::Rectangle({-kTableSizeX / 2, -kTableSizeY / 2}, {kTableSizeX / 2, kTableSizeY / 2});
   scene.clutter = Clutter();
   const Clock::time_point start = Clock::now();
+  std::vector<WorkspaceVolume> volumes;
   for (const ClutterObject& o : scene.clutter) {
-    scene.ngr = scene.ngr.Union(VolumeOuter(o.shape, UncertaintyRegionOuter(o.shape, o.estimate), kSurfaceZ));
+    volumes.push_back(VolumeOuter(o.shape, UncertaintyRegionOuter(o.shape, o.estimate), kSurfaceZ));
   }
+  scene.ngr = WorkspaceVolume::UnionOf(volumes);
   scene.ngr_build_ms = ElapsedMs(start);
   return scene;
 }

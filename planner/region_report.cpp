@@ -67,11 +67,13 @@ RegionReport ComputeRegionReport(const Scene& scene) {
                                                             scene.support.height + goal.shape.height());
 
   start = Clock::now();
+  std::vector<regions::WorkspaceVolume> volumes;
   for (const SceneObject& object : scene.objects) {
     if (object.name == goal.name) continue;
     const regions::SlicedRegion u = regions::UncertaintyRegionOuter(object.shape, object.estimate, uncertainty_options);
-    report.ngr = report.ngr.Union(regions::VolumeOuter(object.shape, u, scene.support.height));
+    volumes.push_back(regions::VolumeOuter(object.shape, u, scene.support.height));
   }
+  report.ngr = regions::WorkspaceVolume::UnionOf(volumes);
   report.timings.ngr_ms = ElapsedMs(start);
 
   start = Clock::now();

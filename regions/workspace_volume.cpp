@@ -26,12 +26,12 @@ WorkspaceVolume WorkspaceVolume::Prism(PolygonSet area, double z0, double z1) {
   return v;
 }
 
-WorkspaceVolume WorkspaceVolume::Union(const WorkspaceVolume& other) const {
-  if (other.IsEmpty()) return *this;
-  if (IsEmpty()) return other;
+WorkspaceVolume WorkspaceVolume::Union(const WorkspaceVolume& other) const { return UnionOf({*this, other}); }
+
+WorkspaceVolume WorkspaceVolume::UnionOf(const std::vector<WorkspaceVolume>& volumes) {
   std::vector<double> cuts;
-  for (const auto* v : {this, &other}) {
-    for (const HeightBand& b : v->bands_) {
+  for (const WorkspaceVolume& v : volumes) {
+    for (const HeightBand& b : v.bands_) {
       cuts.push_back(b.z0);
       cuts.push_back(b.z1);
     }
@@ -39,13 +39,29 @@ WorkspaceVolume WorkspaceVolume::Union(const WorkspaceVolume& other) const {
   std::sort(cuts.begin(), cuts.end());
   cuts.erase(std::unique(cuts.begin(), cuts.end()), cuts.end());
   WorkspaceVolume out;
+  std::vector<const HeightBand*> previous;  // input bands covering the last output band
   for (std::size_t i = 0; i + 1 < cuts.size(); ++i) {
-    const HeightBand* a = Covering(bands_, cuts[i], cuts[i + 1]);
-    const HeightBand* b = Covering(other.bands_, cuts[i], cuts[i + 1]);
-    if (!a && !b) continue;
-    PolygonSet area = a && b ? a->area.Union(b->area) : (a ? a->area : b->area);
-    // Merge with the band below when it continues it with the same area (keeps the list short).
-    if (!out.bands_.empty() && out.bands_.back().z1 == cuts[i] && out.bands_.back().area == area) {
+    std::vector<const HeightBand*> covering;
+    for (const WorkspaceVolume& v : volumes) {
+      if (const HeightBand* b = Covering(v.bands_, cuts[i], cuts[i + 1])) covering.push_back(b);
+    }
+    if (covering.empty()) {
+      previous.clear();
+      continue;
+    }
+    // The same input bands give the same area: extend the band below instead of recomputing.
+    if (covering == previous && !out.bands_.empty() && out.bands_.back().z1 == cuts[i]) {
+      out.bands_.back().z1 = cuts[i + 1];
+      continue;
+    }
+    std::vector<PolygonSet> areas;
+    for (const HeightBand* b : covering) areas.push_back(b->area);
+    PolygonSet area = PolygonSet::UnionOf(areas);
+    previous = std::move(covering);
+    // Different inputs may still give the same area (a shelf seen twice); the vertex count is a
+    // cheap filter in front of the exact comparison.
+    if (!out.bands_.empty() && out.bands_.back().z1 == cuts[i] &&
+        out.bands_.back().area.NumVertices() == area.NumVertices() && out.bands_.back().area == area) {
       out.bands_.back().z1 = cuts[i + 1];
     } else {
       out.bands_.push_back({cuts[i], cuts[i + 1], std::move(area)});

@@ -29,6 +29,9 @@ class WorkspaceVolume {
 
   /// The union (exact), refined to the common height breakpoints.
   WorkspaceVolume Union(const WorkspaceVolume& other) const;
+  /// The union of many volumes at once: one polygon union per height band (faster than folding
+  /// Union). Neighbouring bands covered by the same input bands are merged.
+  static WorkspaceVolume UnionOf(const std::vector<WorkspaceVolume>& volumes);
   /// The interiors of this volume and of area x [z0, z1] intersect (touching does not count).
   bool Penetrates(const PolygonSet& area, double z0, double z1) const;
   /// Union of the areas of the bands whose height range overlaps (z0, z1) with positive length:
