@@ -7,6 +7,7 @@ add_library(pushgrasp_regions
   workspace_volume.cpp
   volume.cpp
   goal_region.cpp
+  pushing_model.cpp
 )
 add_library(pushgrasp::regions ALIAS pushgrasp_regions)
 target_link_libraries(pushgrasp_regions PUBLIC pushgrasp::geometry PRIVATE pushgrasp_warnings)

@@ -26,11 +26,11 @@ pushgrasp_test(geometry_property_tests
   LIBS pushgrasp::geometry rapidcheck rapidcheck_gtest)
 
 pushgrasp_test(regions_unit_tests
-  SOURCES unit/regions/soundness_test.cpp unit/regions/sliced_region_test.cpp
+  SOURCES unit/regions/soundness_test.cpp unit/regions/sliced_region_test.cpp unit/regions/pushing_model_test.cpp
   LIBS pushgrasp::regions)
 
 pushgrasp_test(regions_property_tests
-  SOURCES property/regions/sliced_region_properties.cpp
+  SOURCES property/regions/sliced_region_properties.cpp property/regions/pushing_model_properties.cpp
   LIBS pushgrasp::regions rapidcheck rapidcheck_gtest)
 
 # Scene loading, region reports and the pushgrasp command line. Bad-input fixtures live in

@@ -1,0 +1,93 @@
+#include "regions/pushing_model.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace pushgrasp::regions {
+
+using Eigen::Vector2d;
+
+namespace {
+double Cross(const Vector2d& a, const Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
+int Sign(double v) { return (v > 0) - (v < 0); }
+}  // namespace
+
+double LimitSurfaceC(const ObjectShape& shape, PressureModel model) {
+  if (model == PressureModel::kPoint) return 0.0;
+  if (shape.kind() == ObjectShape::Kind::kCylinder) {
+    const double r = shape.radius();
+    return model == PressureModel::kUniform ? 2 * r / 3 : r;
+  }
+  const double a = shape.size_x() / 2, b = shape.size_y() / 2, d = std::hypot(a, b);
+  const double log_a = std::log((b + d) / a), log_b = std::log((a + d) / b);
+  if (model == PressureModel::kUniform) return d / 3 + (a * a * a * log_a + b * b * b * log_b) / (6 * a * b);
+  // Rim: the mean of |r| over the perimeter; a side at x = a contributes
+  // the integral of sqrt(a^2 + y^2) over y in [-b, b] = b d + a^2 ln((b + d) / a).
+  return d / 2 + (a * a * log_a + b * b * log_b) / (2 * (a + b));
+}
+
+LimitSurface::LimitSurface(double c) : c_(c) {
+  if (!(std::isfinite(c) && c > 0)) {
+    throw std::invalid_argument("LimitSurface: c must be finite and > 0, got " + std::to_string(c));
+  }
+}
+
+Wrench LimitSurface::OnSurface(const Wrench& w) const {
+  const double norm = std::sqrt(w.x() * w.x() + w.y() * w.y() + (w.z() / c_) * (w.z() / c_));
+  return w / norm;
+}
+
+Wrench ContactWrench(const Vector2d& r, const Vector2d& f) { return {f.x(), f.y(), Cross(r, f)}; }
+
+Vector2d PointVelocity(const Twist& v, const Vector2d& r) {
+  return {v.x() - v.z() * r.y(), v.y() + v.z() * r.x()};
+}
+
+MotionCone ComputeMotionCone(const PointContact& contact, double mu, const LimitSurface& ls) {
+  const Vector2d t(-contact.n.y(), contact.n.x());
+  MotionCone cone;
+  cone.twist_plus = ls.TwistFor(ContactWrench(contact.r, contact.n + mu * t));
+  cone.twist_minus = ls.TwistFor(ContactWrench(contact.r, contact.n - mu * t));
+  cone.velocity_plus = PointVelocity(cone.twist_plus, contact.r);
+  cone.velocity_minus = PointVelocity(cone.twist_minus, contact.r);
+  return cone;
+}
+
+Twist StickingTwist(const Vector2d& r, const Vector2d& v_p, const LimitSurface& ls) {
+  const double c2 = ls.c() * ls.c(), rx = r.x(), ry = r.y();
+  const double den = c2 + rx * rx + ry * ry;
+  const double vx = ((c2 + rx * rx) * v_p.x() + rx * ry * v_p.y()) / den;
+  const double vy = (rx * ry * v_p.x() + (c2 + ry * ry) * v_p.y()) / den;
+  return {vx, vy, (rx * vy - ry * vx) / c2};
+}
+
+PushResponse PointPushResponse(const PointContact& contact, const Vector2d& v_p, double mu, const LimitSurface& ls) {
+  if (v_p.dot(contact.n) <= 0) return {ContactMode::kSeparating, Twist::Zero()};
+  const MotionCone cone = ComputeMotionCone(contact, mu, ls);
+  // The map from contact force to contact-point velocity is positive definite, so it keeps the
+  // orientation of the friction cone: velocity_minus -> velocity_plus is counter-clockwise.
+  if (Cross(cone.velocity_minus, v_p) >= 0 && Cross(v_p, cone.velocity_plus) >= 0) {
+    return {ContactMode::kSticking, StickingTwist(contact.r, v_p, ls)};
+  }
+  const bool plus = Cross(v_p, cone.velocity_plus) < 0;
+  const Vector2d& v_e = plus ? cone.velocity_plus : cone.velocity_minus;
+  const double kappa = v_p.dot(contact.n) / v_e.dot(contact.n);
+  return {plus ? ContactMode::kSlidingPlus : ContactMode::kSlidingMinus,
+          kappa * (plus ? cone.twist_plus : cone.twist_minus)};
+}
+
+FaceStickingBounds FaceContactGammas(double p_x, double p_y, double mu, const LimitSurface& ls) {
+  const double c2 = ls.c() * ls.c();
+  return {(-mu * c2 - p_x * p_y - mu * p_x * p_x) / (c2 + p_y * p_y + mu * p_x * p_y),
+          (mu * c2 - p_x * p_y + mu * p_x * p_x) / (c2 + p_y * p_y - mu * p_x * p_y)};
+}
+
+int VotedRotationSense(const PointContact& contact, const Vector2d& v_p, double mu) {
+  const Vector2d t(-contact.n.y(), contact.n.x());
+  const int votes = Sign(Cross(contact.r, contact.n + mu * t)) + Sign(Cross(contact.r, contact.n - mu * t)) +
+                    Sign(Cross(contact.r, v_p));
+  return Sign(votes);
+}
+
+}  // namespace pushgrasp::regions

@@ -1,0 +1,122 @@
+// Analytic against geometric: the closed-form sticking twist, the face-contact gamma test and the
+// motion-cone construction must agree to 1e-9 on random contacts; twists lie on the limit
+// surface's normal; the rotation sense obeys Mason's voting theorem.
+
+#include <gtest/gtest.h>
+#include <rapidcheck/gtest.h>
+
+#include <cmath>
+
+#include "regions/pushing_model.hpp"
+
+namespace pushgrasp::regions {
+namespace {
+
+using Eigen::Vector2d;
+
+rc::Gen<double> GenIn(double lo, double hi) {
+  return rc::gen::map(rc::gen::inRange(0, 1000001), [lo, hi](int i) { return lo + (hi - lo) * i / 1e6; });
+}
+
+/// A contact on the boundary of a footprint of size ~10 cm: r anywhere within 6 cm, n a unit
+/// direction pointing into the object (n . r < 0, so the pusher is outside).
+struct RandomContact {
+  PointContact contact;
+  double mu, c;
+};
+
+rc::Gen<RandomContact> GenContact() {
+  return rc::gen::exec([] {
+    const double angle = *GenIn(-M_PI, M_PI), radius = *GenIn(0.005, 0.06);
+    const Vector2d r(radius * std::cos(angle), radius * std::sin(angle));
+    const double tilt = *GenIn(-1.2, 1.2);  // normal within ~70 degrees of pointing at the COF
+    const Vector2d n = -Vector2d(std::cos(angle + tilt), std::sin(angle + tilt));
+    return RandomContact{{r, n}, *GenIn(0.05, 1.0), *GenIn(0.01, 0.08)};
+  });
+}
+
+double Cross(const Vector2d& a, const Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+RC_GTEST_PROP(PushingModel, StickingTwistMovesTheContactWithThePusher, ()) {
+  const RandomContact rcnt = *GenContact();
+  const LimitSurface ls(rcnt.c);
+  const double a = *GenIn(-M_PI, M_PI);
+  const Vector2d v_p(std::cos(a), std::sin(a));
+  const Twist v = StickingTwist(rcnt.contact.r, v_p, ls);
+  RC_ASSERT((PointVelocity(v, rcnt.contact.r) - v_p).norm() <= 1e-12);
+  // The twist is produced by a force through the contact point: m = r x f for w = H^-1 V.
+  const Wrench w = ls.WrenchFor(v);
+  RC_ASSERT(std::abs(w.z() - Cross(rcnt.contact.r, w.head<2>())) <= 1e-12);
+}
+
+RC_GTEST_PROP(PushingModel, TwistsLieOnTheLimitSurfaceNormal, ()) {
+  const LimitSurface ls(*GenIn(0.01, 0.1));
+  const Wrench w = ls.OnSurface(Wrench(*GenIn(-1, 1), *GenIn(-1, 1), *GenIn(-0.1, 0.1) + 1e-3));
+  // On the surface: w^T A w = 1 with A = diag(1, 1, 1/c^2); the normal there is A w = V.
+  const Twist v = ls.TwistFor(w);
+  RC_ASSERT(std::abs(w.dot(v) - 1.0) <= 1e-12);
+  const Eigen::Vector3d gradient_half(w.x(), w.y(), w.z() / (ls.c() * ls.c()));
+  RC_ASSERT((v - gradient_half).norm() <= 1e-12 * v.norm());
+  RC_ASSERT((ls.WrenchFor(v) - w).norm() <= 1e-12);
+}
+
+RC_GTEST_PROP(PushingModel, FaceGammasAgreeWithTheMotionCone, ()) {
+  const double p_x = *GenIn(-0.08, -0.005), p_y = *GenIn(-0.06, 0.06), mu = *GenIn(0.05, 1.0);
+  const LimitSurface ls(*GenIn(0.01, 0.08));
+  const MotionCone cone = ComputeMotionCone({{p_x, p_y}, {1, 0}}, mu, ls);
+  const FaceStickingBounds g = FaceContactGammas(p_x, p_y, mu, ls);
+  RC_ASSERT(std::abs(cone.velocity_plus.y() / cone.velocity_plus.x() - g.gamma_plus) <= 1e-9);
+  RC_ASSERT(std::abs(cone.velocity_minus.y() / cone.velocity_minus.x() - g.gamma_minus) <= 1e-9);
+}
+
+RC_GTEST_PROP(PushingModel, StickingDecisionMatchesTheGammaTest, ()) {
+  const double p_x = *GenIn(-0.08, -0.005), p_y = *GenIn(-0.06, 0.06), mu = *GenIn(0.05, 1.0);
+  const LimitSurface ls(*GenIn(0.01, 0.08));
+  const Vector2d v_p(1.0, *GenIn(-3, 3));
+  const FaceStickingBounds g = FaceContactGammas(p_x, p_y, mu, ls);
+  // The ratio form holds while both cone edges move the contact away from the pusher.
+  const double c2 = ls.c() * ls.c();
+  RC_PRE(c2 + p_y * p_y - mu * p_x * p_y > 1e-9 && c2 + p_y * p_y + mu * p_x * p_y > 1e-9);
+  RC_PRE(std::abs(v_p.y() - g.gamma_plus) > 1e-9 && std::abs(v_p.y() - g.gamma_minus) > 1e-9);
+  const bool sticks = PointPushResponse({{p_x, p_y}, {1, 0}}, v_p, mu, ls).mode == ContactMode::kSticking;
+  RC_CLASSIFY(sticks);
+  RC_ASSERT(sticks == (g.gamma_minus <= v_p.y() && v_p.y() <= g.gamma_plus));
+}
+
+RC_GTEST_PROP(PushingModel, SlidingKeepsNormalVelocityAndFollowsTheConeEdge, ()) {
+  const RandomContact rcnt = *GenContact();
+  const LimitSurface ls(rcnt.c);
+  const double a = *GenIn(-1.5, 1.5);
+  const Vector2d n = rcnt.contact.n, t(-n.y(), n.x());
+  const Vector2d v_p = std::cos(a) * n + std::sin(a) * t;
+  const PushResponse response = PointPushResponse(rcnt.contact, v_p, rcnt.mu, ls);
+  RC_CLASSIFY(response.mode == ContactMode::kSticking, "sticking");
+  const Vector2d v_contact = PointVelocity(response.twist, rcnt.contact.r);
+  RC_ASSERT(std::abs(v_contact.dot(n) - v_p.dot(n)) <= 1e-12);  // no penetration, no separation
+  if (response.mode == ContactMode::kSticking) {
+    RC_ASSERT((v_contact - v_p).norm() <= 1e-12);
+  } else {
+    const MotionCone cone = ComputeMotionCone(rcnt.contact, rcnt.mu, ls);
+    const Vector2d& edge = response.mode == ContactMode::kSlidingPlus ? cone.velocity_plus : cone.velocity_minus;
+    RC_ASSERT(std::abs(Cross(v_contact, edge)) <= 1e-12 * v_contact.norm() * edge.norm());
+    // Coulomb: the tangential friction on the object (+mu t on the plus edge) points the way the
+    // pusher slides relative to the contact point.
+    const double slip = (v_p - v_contact).dot(t);
+    const bool slip_agrees = response.mode == ContactMode::kSlidingPlus ? slip > 0 : slip < 0;
+    RC_ASSERT(slip_agrees);
+  }
+}
+
+RC_GTEST_PROP(PushingModel, RotationSenseObeysTheVotingTheorem, ()) {
+  const RandomContact rcnt = *GenContact();
+  const LimitSurface ls(rcnt.c);
+  const double a = *GenIn(-1.5, 1.5);
+  const Vector2d n = rcnt.contact.n, t(-n.y(), n.x());
+  const Vector2d v_p = std::cos(a) * n + std::sin(a) * t;
+  const PushResponse response = PointPushResponse(rcnt.contact, v_p, rcnt.mu, ls);
+  RC_PRE(std::abs(response.twist.z()) > 1e-9);
+  RC_ASSERT((response.twist.z() > 0 ? 1 : -1) == VotedRotationSense(rcnt.contact, v_p, rcnt.mu));
+}
+
+}  // namespace
+}  // namespace pushgrasp::regions
