@@ -91,3 +91,35 @@ int VotedRotationSense(const PointContact& contact, const Vector2d& v_p, double 
 }
 
 }  // namespace pushgrasp::regions
+
+namespace pushgrasp::regions {
+
+double DiskPush::StickingHalfAngle() const { return std::atan(mu * (1 + radius * radius / (c * c))); }
+
+double DiskPush::Tilt(double alpha) const {
+  const double a = std::abs(alpha);
+  // At and beyond pi/2 (reached by rounding) tan changes sign; the limit there is sliding.
+  if (a >= M_PI / 2) return std::atan(mu);
+  return std::min(std::atan(mu), std::atan(K() * std::tan(a)));
+}
+
+double DiskPush::SlideRate(double alpha) const {
+  const double a = std::abs(alpha);
+  return (std::sin(a) - std::cos(a) * std::tan(Tilt(a))) / (radius + pusher_radius);
+}
+
+double DiskPush::TravelToSlideOff(double alpha0) const {
+  const double a0 = std::abs(alpha0);
+  if (a0 == 0) return INFINITY;
+  const double lever = radius + pusher_radius, beta = StickingHalfAngle(), psi = std::atan(mu);
+  // Sliding branch: d alpha / ds = sqrt(1 + mu^2) sin(alpha - psi) / lever, integrated to pi/2.
+  auto slide_from = [&](double a) {
+    return lever / std::sqrt(1 + mu * mu) *
+           (std::log(std::tan((M_PI / 2 - psi) / 2)) - std::log(std::tan((a - psi) / 2)));
+  };
+  if (a0 >= beta) return slide_from(a0);
+  // Sticking branch up to beta: d alpha / ds = (1 - k) sin(alpha) / lever.
+  return lever / (1 - K()) * (std::log(std::tan(beta / 2)) - std::log(std::tan(a0 / 2))) + slide_from(beta);
+}
+
+}  // namespace pushgrasp::regions

@@ -105,3 +105,30 @@ FaceStickingBounds FaceContactGammas(double p_x, double p_y, double mu, const Li
 int VotedRotationSense(const PointContact& contact, const Eigen::Vector2d& v_p, double mu);
 
 }  // namespace pushgrasp::regions
+
+namespace pushgrasp::regions {
+
+/// A disk (cylinder footprint) of radius R, COF at its centre, pushed at its rim by a circular
+/// pusher of radius r_pusher moving straight (MECHANICS.md section 4). alpha is the angle between
+/// the contact normal and the push direction (|alpha| < pi/2 while in contact).
+struct DiskPush {
+  double radius;         ///< R > 0
+  double pusher_radius;  ///< r_pusher >= 0 (0: a point pusher)
+  double mu;             ///< pusher-object friction, >= 0
+  double c;              ///< limit-surface constant, > 0
+
+  /// k = c^2 / (c^2 + R^2).
+  double K() const { return c * c / (c * c + radius * radius); }
+  /// Half-angle of the sticking cone: tan(beta) = mu (1 + R^2 / c^2).
+  double StickingHalfAngle() const;
+  /// Tilt of the centre's motion from the contact normal: min(atan(mu), atan(k tan|alpha|)).
+  double Tilt(double alpha) const;
+  /// d|alpha|/ds per unit push travel s: (sin|a| - cos|a| tan(tilt)) / (R + r_pusher) >= 0.
+  double SlideRate(double alpha) const;
+  /// Push travel after which a contact that starts at alpha0 has slid to |alpha| = pi/2 (the
+  /// disk leaves the pusher's side), in closed form (log-tangent terms of the sticking and
+  /// sliding branches). +infinity for alpha0 = 0: a head-on contact is pushed forever.
+  double TravelToSlideOff(double alpha0) const;
+};
+
+}  // namespace pushgrasp::regions

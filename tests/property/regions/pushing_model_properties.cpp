@@ -65,8 +65,13 @@ RC_GTEST_PROP(PushingModel, FaceGammasAgreeWithTheMotionCone, ()) {
   const LimitSurface ls(*GenIn(0.01, 0.08));
   const MotionCone cone = ComputeMotionCone({{p_x, p_y}, {1, 0}}, mu, ls);
   const FaceStickingBounds g = FaceContactGammas(p_x, p_y, mu, ls);
-  RC_ASSERT(std::abs(cone.velocity_plus.y() / cone.velocity_plus.x() - g.gamma_plus) <= 1e-9);
-  RC_ASSERT(std::abs(cone.velocity_minus.y() / cone.velocity_minus.x() - g.gamma_minus) <= 1e-9);
+  // Valid while both cone edges move the contact away from the pusher (see the header); the
+  // ratios grow without bound as a denominator nears 0, so compare relatively.
+  const double c2 = ls.c() * ls.c();
+  RC_PRE(c2 + p_y * p_y - mu * p_x * p_y > 1e-6 * c2 && c2 + p_y * p_y + mu * p_x * p_y > 1e-6 * c2);
+  auto close = [](double a, double b) { return std::abs(a - b) <= 1e-9 * std::max(1.0, std::abs(b)); };
+  RC_ASSERT(close(cone.velocity_plus.y() / cone.velocity_plus.x(), g.gamma_plus));
+  RC_ASSERT(close(cone.velocity_minus.y() / cone.velocity_minus.x(), g.gamma_minus));
 }
 
 RC_GTEST_PROP(PushingModel, StickingDecisionMatchesTheGammaTest, ()) {
@@ -116,6 +121,72 @@ RC_GTEST_PROP(PushingModel, RotationSenseObeysTheVotingTheorem, ()) {
   const PushResponse response = PointPushResponse(rcnt.contact, v_p, rcnt.mu, ls);
   RC_PRE(std::abs(response.twist.z()) > 1e-9);
   RC_ASSERT((response.twist.z() > 0 ? 1 : -1) == VotedRotationSense(rcnt.contact, v_p, rcnt.mu));
+}
+
+}  // namespace
+}  // namespace pushgrasp::regions
+
+namespace pushgrasp::regions {
+
+inline void showValue(const DiskPush& d, std::ostream& os) {
+  os.precision(17);
+  os << "DiskPush{R=" << d.radius << " r_pusher=" << d.pusher_radius << " mu=" << d.mu << " c=" << d.c
+     << " beta=" << d.StickingHalfAngle() << "}";
+}
+
+namespace {
+
+rc::Gen<DiskPush> GenDiskPush() {
+  return rc::gen::exec([] {
+    const double radius = *GenIn(0.02, 0.06);
+    return DiskPush{radius, *GenIn(0.0, 0.02), *GenIn(0.05, 1.0), radius * *GenIn(0.3, 1.0)};
+  });
+}
+
+RC_GTEST_PROP(DiskClosedForm, TiltAgreesWithThePointContactModel, ()) {
+  // The disk's contact normal passes through the COF; the general model must move the centre
+  // along the normal tilted by exactly DiskPush::Tilt, and the sticking cone must match beta.
+  const DiskPush disk = *GenDiskPush();
+  const double alpha = *GenIn(0.01, 1.5);
+  const Eigen::Vector2d n(std::sin(alpha), std::cos(alpha));  // push direction is +y
+  const PushResponse response = PointPushResponse({-disk.radius * n, n}, {0.0, 1.0}, disk.mu, LimitSurface(disk.c));
+  const Eigen::Vector2d v = response.twist.head<2>();
+  const double tilt = std::atan2(std::abs(v.x() * n.y() - v.y() * n.x()), v.dot(n));
+  RC_ASSERT(std::abs(tilt - disk.Tilt(alpha)) <= 1e-9);
+  RC_ASSERT((response.mode == ContactMode::kSticking) == (alpha <= disk.StickingHalfAngle()));
+}
+
+RC_GTEST_PROP(DiskClosedForm, TravelEqualsTheIntegralOfTheRate, ()) {
+  const DiskPush disk = *GenDiskPush();
+  const double alpha0 = *GenIn(0.05, 1.5);
+  // Simpson's rule for the travel = integral of d(alpha) / rate(alpha) from alpha0 to pi/2,
+  // split at beta where the integrand has a kink. The integrand is steep near small alpha
+  // (~1/sin alpha), so integrate over u = ln(alpha), where it is smooth: d(alpha) = alpha du.
+  auto simpson = [&](double a, double b) {
+    const int n = 4000;
+    const double h = (std::log(b) - std::log(a)) / n;
+    double sum = 0;
+    for (int i = 0; i <= n; ++i) {
+      const double weight = (i == 0 || i == n) ? 1 : (i % 2 ? 4 : 2);
+      const double alpha = std::exp(std::log(a) + i * h);
+      sum += weight * alpha / disk.SlideRate(alpha);
+    }
+    return sum * h / 3;
+  };
+  const double beta = disk.StickingHalfAngle();
+  const double numeric = alpha0 < beta ? simpson(alpha0, beta) + simpson(beta, M_PI / 2) : simpson(alpha0, M_PI / 2);
+  RC_ASSERT(std::abs(disk.TravelToSlideOff(alpha0) - numeric) <= 1e-6 * numeric);
+}
+
+RC_GTEST_PROP(DiskClosedForm, MoreFrictionOrLargerCMeansLongerTravel, ()) {
+  // Worst case for funnelling (MECHANICS.md section 4): the largest mu and c slide slowest.
+  const DiskPush disk = *GenDiskPush();
+  const double alpha0 = *GenIn(0.05, 1.5);
+  DiskPush more_mu = disk, more_c = disk;
+  more_mu.mu *= 1.5;
+  more_c.c = std::min(disk.radius, disk.c * 1.2);
+  RC_ASSERT(more_mu.TravelToSlideOff(alpha0) >= disk.TravelToSlideOff(alpha0));
+  RC_ASSERT(more_c.TravelToSlideOff(alpha0) >= disk.TravelToSlideOff(alpha0) * (1 - 1e-12));
 }
 
 }  // namespace

@@ -66,3 +66,22 @@ TEST(PushResponseTest, HeadOnPushThroughTheCofTranslates) {
 
 }  // namespace
 }  // namespace pushgrasp::regions
+
+namespace pushgrasp::regions {
+namespace {
+
+TEST(DiskPushTest, HeadOnContactIsPushedForeverAndTravelShrinksOffCentre) {
+  const DiskPush disk{0.033, 0.0, 0.5, 0.033};
+  EXPECT_EQ(disk.TravelToSlideOff(0.0), INFINITY);
+  EXPECT_GT(disk.TravelToSlideOff(1e-6), disk.TravelToSlideOff(1e-3));
+  EXPECT_GT(disk.TravelToSlideOff(0.2), disk.TravelToSlideOff(0.8));
+  EXPECT_NEAR(disk.TravelToSlideOff(M_PI / 2), 0.0, 1e-12);
+  EXPECT_DOUBLE_EQ(disk.TravelToSlideOff(-0.3), disk.TravelToSlideOff(0.3));  // mirror symmetry
+  EXPECT_DOUBLE_EQ(disk.K(), 0.5);  // c = R
+  // One ulp past pi/2 (where rounding can put alpha) the tilt is the sliding limit, not negative.
+  EXPECT_DOUBLE_EQ(disk.Tilt(std::nextafter(M_PI / 2, 4.0)), std::atan(0.5));
+  EXPECT_NEAR(disk.SlideRate(std::nextafter(M_PI / 2, 4.0)), disk.SlideRate(M_PI / 2 - 1e-12), 1e-6);
+}
+
+}  // namespace
+}  // namespace pushgrasp::regions
