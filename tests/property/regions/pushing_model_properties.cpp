@@ -88,13 +88,32 @@ RC_GTEST_PROP(PushingModel, StickingDecisionMatchesTheGammaTest, ()) {
   RC_ASSERT(sticks == (g.gamma_minus <= v_p.y() && v_p.y() <= g.gamma_plus));
 }
 
+/// A random contact pushed with a unit velocity within 86 degrees of its normal, and the
+/// model's response.
+struct RandomPush {
+  RandomContact contact;
+  Vector2d v_p, n, t;
+  PushResponse response;
+};
+
+rc::Gen<RandomPush> GenPush() {
+  return rc::gen::exec([] {
+    RandomPush push{*GenContact(), {}, {}, {}, {}};
+    const double a = *GenIn(-1.5, 1.5);
+    push.n = push.contact.contact.n;
+    push.t = Vector2d(-push.n.y(), push.n.x());
+    push.v_p = std::cos(a) * push.n + std::sin(a) * push.t;
+    push.response = PointPushResponse(push.contact.contact, push.v_p, push.contact.mu, LimitSurface(push.contact.c));
+    return push;
+  });
+}
+
 RC_GTEST_PROP(PushingModel, SlidingKeepsNormalVelocityAndFollowsTheConeEdge, ()) {
-  const RandomContact rcnt = *GenContact();
+  const RandomPush push = *GenPush();
+  const RandomContact& rcnt = push.contact;
   const LimitSurface ls(rcnt.c);
-  const double a = *GenIn(-1.5, 1.5);
-  const Vector2d n = rcnt.contact.n, t(-n.y(), n.x());
-  const Vector2d v_p = std::cos(a) * n + std::sin(a) * t;
-  const PushResponse response = PointPushResponse(rcnt.contact, v_p, rcnt.mu, ls);
+  const Vector2d &n = push.n, &t = push.t, &v_p = push.v_p;
+  const PushResponse& response = push.response;
   RC_CLASSIFY(response.mode == ContactMode::kSticking, "sticking");
   const Vector2d v_contact = PointVelocity(response.twist, rcnt.contact.r);
   RC_ASSERT(std::abs(v_contact.dot(n) - v_p.dot(n)) <= 1e-12);  // no penetration, no separation
@@ -113,14 +132,10 @@ RC_GTEST_PROP(PushingModel, SlidingKeepsNormalVelocityAndFollowsTheConeEdge, ())
 }
 
 RC_GTEST_PROP(PushingModel, RotationSenseObeysTheVotingTheorem, ()) {
-  const RandomContact rcnt = *GenContact();
-  const LimitSurface ls(rcnt.c);
-  const double a = *GenIn(-1.5, 1.5);
-  const Vector2d n = rcnt.contact.n, t(-n.y(), n.x());
-  const Vector2d v_p = std::cos(a) * n + std::sin(a) * t;
-  const PushResponse response = PointPushResponse(rcnt.contact, v_p, rcnt.mu, ls);
-  RC_PRE(std::abs(response.twist.z()) > 1e-9);
-  RC_ASSERT((response.twist.z() > 0 ? 1 : -1) == VotedRotationSense(rcnt.contact, v_p, rcnt.mu));
+  const RandomPush push = *GenPush();
+  const double omega = push.response.twist.z();
+  RC_PRE(std::abs(omega) > 1e-9);
+  RC_ASSERT((omega > 0 ? 1 : -1) == VotedRotationSense(push.contact.contact, push.v_p, push.contact.mu));
 }
 
 }  // namespace
