@@ -48,16 +48,7 @@ RigidTransform2 RigidTransform2::operator*(const RigidTransform2& other) const {
   return RigidTransform2(std::move(c));
 }
 
-void RigidTransform2::AngleBounds(double* lo, double* hi) const {
-  const double a = Angle();
-  // atan2 of correctly rounded inputs is within a few ulps; 1e-14 covers it with a wide margin.
-  *lo = a - 1e-14;
-  *hi = a + 1e-14;
-}
-
 double RigidTransform2::Angle() const { return std::atan2(CGAL::to_double(impl_->sin), CGAL::to_double(impl_->cos)); }
-
-Vec2 RigidTransform2::TranslationApprox() const { return {CGAL::to_double(impl_->tx), CGAL::to_double(impl_->ty)}; }
 
 Vec2 RigidTransform2::ApplyApprox(const Vec2& p) const { return internal::ToVec2(impl_->Apply(internal::ToPoint(p))); }
 

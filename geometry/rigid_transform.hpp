@@ -28,13 +28,8 @@ class RigidTransform2 {
   /// (this * other)(p) = this(other(p)), exact.
   RigidTransform2 operator*(const RigidTransform2& other) const;
 
-  /// Rotation angle as a double interval guaranteed to contain the exact angle (width ~1e-15),
-  /// for conservative rounding of theta intervals.
-  void AngleBounds(double* lo, double* hi) const;
   /// Nearest double to the rotation angle.
   double Angle() const;
-  /// Translation rounded to doubles.
-  Vec2 TranslationApprox() const;
   /// Applies the transform in double precision (for drawing and sampling).
   Vec2 ApplyApprox(const Vec2& p) const;
 

@@ -1,5 +1,6 @@
 #include "regions/goal_region.hpp"
 
+#include <optional>
 #include <stdexcept>
 
 namespace pushgrasp::regions {
@@ -33,12 +34,14 @@ SlicedRegion GoalRegionInner(const ObjectShape& shape, const SupportSurface& sur
     // erosions, and growing by it is uniting the sums, so each operation sees only convex K_j.
     const std::vector<PolygonSet> pieces =
         SweptFootprintPiecesOuter(shape.FootprintOuter(), t, shape.IsRotationallySymmetric(), options.tolerance);
-    PolygonSet xy = surface.area;
+    std::optional<PolygonSet> eroded;
     std::vector<PolygonSet> grown;
     for (const PolygonSet& piece : pieces) {
-      xy = xy.Intersection(surface.area.ErodedBy(piece));
+      const PolygonSet by_piece = surface.area.ErodedBy(piece);
+      eroded = eroded ? eroded->Intersection(by_piece) : by_piece;
       if (!blocked.IsEmpty()) grown.push_back(blocked.MinkowskiSum(piece.Reflected()));
     }
+    PolygonSet xy = *eroded;  // the sweep has at least one piece
     if (!xy.IsEmpty() && !grown.empty()) xy = xy.Difference(PolygonSet::UnionOf(grown));
     slices.push_back({t, std::move(xy)});
   }

@@ -143,6 +143,20 @@ TEST(WorkspaceVolumeTest, BandsSeparateTallAndLowThings) {
   EXPECT_THROW(WorkspaceVolume::Prism(Square(0, 0, 1), 1.0, 1.0), std::invalid_argument);
 }
 
+TEST(VolumeTest, PerSliceSweptSumsProjectToTheFootprintVolume) {
+  // Two computations of the same set: per-slice sums then their union, and one union of all
+  // (slice ⊕ convex sweep piece) sums.
+  const ObjectShape box = ObjectShape::Box(0.1, 0.06, 0.2);
+  const SlicedRegion u = UncertaintyRegionOuter(box, {0.1, 0.0, 3.0, 0.01, 0.02, 0.1});
+  const SlicedRegion swept = u.SweptFootprintSumOuter(box.FootprintOuter(), false);
+  ASSERT_EQ(swept.slices().size(), u.slices().size());
+  for (std::size_t i = 0; i < u.slices().size(); ++i) {
+    EXPECT_EQ(swept.slices()[i].theta, u.slices()[i].theta);
+    EXPECT_TRUE(swept.slices()[i].xy.Contains(u.slices()[i].xy));
+  }
+  EXPECT_TRUE(swept.Projection() == FootprintVolumeOuter(box, u));
+}
+
 TEST(VolumeTest, VolumeContainsFootprintAtEveryEstimate) {
   const ObjectShape box = ObjectShape::Box(0.1, 0.06, 0.2);
   const PoseGaussian e{0.0, 0.0, 0.0, 0.01, 0.01, 0.1};
