@@ -8,6 +8,7 @@ add_library(pushgrasp_regions
   volume.cpp
   goal_region.cpp
   pushing_model.cpp
+  hand_profile.cpp
 )
 add_library(pushgrasp::regions ALIAS pushgrasp_regions)
 target_link_libraries(pushgrasp_regions PUBLIC pushgrasp::geometry PRIVATE pushgrasp_warnings)
