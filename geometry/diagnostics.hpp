@@ -20,12 +20,20 @@ struct Diagnostic {
   /// "file:line:column: error: message"; the column is omitted when 0, and line and column both
   /// when line is 0 ("file: error: message").
   std::string ToString() const {
+    // Appended piece by piece: `"literal" + std::string&&` trips GCC 12's bogus -Wrestrict
+    // (bug 105329) wherever this gets inlined.
     std::string located = file;
     if (line > 0) {
-      located += ":" + std::to_string(line);
-      if (column > 0) located += ":" + std::to_string(column);
+      located += ':';
+      located += std::to_string(line);
+      if (column > 0) {
+        located += ':';
+        located += std::to_string(column);
+      }
     }
-    return located + ": error: " + message;
+    located += ": error: ";
+    located += message;
+    return located;
   }
 
   friend bool operator==(const Diagnostic&, const Diagnostic&) = default;

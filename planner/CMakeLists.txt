@@ -1,7 +1,9 @@
-# pushgrasp::planner — scenes and scene files, region reports; later the action library and
-# Reconfigure. yaml-cpp stays PRIVATE: no YAML type appears in a public header.
+# pushgrasp::planner — scenes and scene files, hand files, region reports; later the action library
+# and Reconfigure. yaml-cpp stays PRIVATE: no YAML type appears in a public header.
 add_library(pushgrasp_planner
+  yaml_reader.cpp
   scene.cpp
+  hand_file.cpp
   region_report.cpp
 )
 add_library(pushgrasp::planner ALIAS pushgrasp_planner)

@@ -3,22 +3,15 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
-#include <cstdint>
-#include <cstdio>
-#include <cstring>
-#include <filesystem>
-#include <fstream>
-#include <initializer_list>
 #include <optional>
-#include <sstream>
 #include <stdexcept>
 #include <utility>
 
 #include "geometry/errors.hpp"
 #include "geometry/pose2.hpp"
 #include "geometry/rigid_transform.hpp"
+#include "planner/yaml_reader.hpp"
 
 namespace pushgrasp::planner {
 
@@ -54,288 +47,21 @@ PolygonSet FootprintAtEstimateOuter(const SceneObject& object) {
 
 namespace {
 
+using yaml::CountOfNumbers;
+using yaml::Describe;
+using yaml::Element;
+using yaml::Field;
+using yaml::FormatNumber;
+using yaml::JoinNames;
+using yaml::MapFields;
+using yaml::MarkOf;
+using yaml::Printable;
+using yaml::Quoted;
+using yaml::Reader;
+
 // Limits on option values: beyond them the regions are degenerate or far too costly to build.
 constexpr double kMaxEpsilon = 0.5;
 constexpr int kMaxSlices = 1000;
-// Scalars quoted in a message are cut to this many characters.
-constexpr std::size_t kMaxQuotedChars = 40;
-// A misspelt field is matched to an allowed one at most this many edits away.
-constexpr std::size_t kMaxSuggestionEdits = 2;
-
-/// A node of the document and where it hangs: `key` is the map key it is the value of (a null
-/// node for the root and sequence elements), `path` names it in messages ("objects[1].pose").
-struct Field {
-  std::string path;
-  YAML::Node key;
-  YAML::Node value;
-};
-
-/// Where to point at for a field: its value, unless the value is null (then yaml-cpp marks the
-/// start of whatever follows, often the next line), in which case its key.
-YAML::Mark MarkOf(const Field& field) {
-  const bool value_located = field.value.IsDefined() && !field.value.IsNull() && !field.value.Mark().is_null();
-  if (!value_located && !field.key.Mark().is_null()) return field.key.Mark();
-  return field.value.Mark();
-}
-
-bool IsControl(char c) { return static_cast<unsigned char>(c) < 0x20 || c == 0x7f; }
-
-/// Well-formed UTF-8 (no overlong forms, surrogates or code points past U+10FFFF).
-bool IsUtf8(const std::string& text) {
-  std::size_t i = 0;
-  while (i < text.size()) {
-    const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(text[k]); };
-    const unsigned char lead = byte(i);
-    const std::size_t length = lead < 0x80 ? 1 : (lead >> 5) == 0x6 ? 2 : (lead >> 4) == 0xe ? 3 : (lead >> 3) == 0x1e ? 4 : 0;
-    if (length == 0 || i + length > text.size()) return false;
-    std::uint32_t code = length == 1 ? lead : lead & (0x7f >> length);
-    for (std::size_t k = 1; k < length; ++k) {
-      if ((byte(i + k) & 0xc0) != 0x80) return false;
-      code = (code << 6) | (byte(i + k) & 0x3f);
-    }
-    const std::uint32_t smallest[] = {0, 0, 0x80, 0x800, 0x10000};
-    if (code < smallest[length] || code > 0x10ffff || (code >= 0xd800 && code <= 0xdfff)) return false;
-    i += length;
-  }
-  return true;
-}
-
-/// `text` with control characters shown as escapes, so that every diagnostic stays on one line.
-std::string Printable(const std::string& text) {
-  std::string printable;
-  for (const char c : text) {
-    if (!IsControl(c)) {
-      printable += c;
-    } else if (c == '\n') {
-      printable += "\\n";
-    } else {
-      char escape[8];
-      std::snprintf(escape, sizeof escape, "\\x%02x", static_cast<unsigned>(static_cast<unsigned char>(c)));
-      printable += escape;
-    }
-  }
-  return printable;
-}
-
-/// `text` quoted for a message, cut short.
-std::string Quoted(const std::string& text) {
-  if (text.size() <= kMaxQuotedChars) return "'" + Printable(text) + "'";
-  return "'" + Printable(text.substr(0, kMaxQuotedChars)) + "...'";
-}
-
-/// What a node is, for "expected X, got Y" messages.
-std::string Describe(const YAML::Node& node) {
-  if (!node.IsDefined() || node.IsNull()) return "nothing (null)";
-  if (node.IsSequence()) return "a sequence";
-  if (node.IsMap()) return "a map";
-  if (node.Tag() == "!") return "the quoted string " + Quoted(node.Scalar());
-  return Quoted(node.Scalar());
-}
-
-std::string FormatNumber(double value) {
-  std::ostringstream text;
-  text << value;
-  return text.str();
-}
-
-std::string CountOfNumbers(std::size_t n) { return std::to_string(n) + (n == 1 ? " number" : " numbers"); }
-
-std::string ChildPath(const std::string& parent, const std::string& key) {
-  return parent.empty() ? key : parent + "." + key;
-}
-
-Field Element(const Field& sequence, std::size_t index, const YAML::Node& value) {
-  return {sequence.path + "[" + std::to_string(index) + "]", YAML::Node(), value};
-}
-
-std::size_t EditDistance(const std::string& a, const std::string& b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diagonal = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t substitution = diagonal + (a[i - 1] == b[j - 1] ? 0 : 1);
-      diagonal = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, substitution});
-    }
-  }
-  return row[b.size()];
-}
-
-std::string JoinNames(const std::vector<std::string>& names) {
-  std::string joined;
-  for (const std::string& name : names) joined += (joined.empty() ? "" : ", ") + name;
-  return joined;
-}
-
-/// Collects diagnostics for one file and reads typed values, reporting what is wrong with them.
-/// Each Read* returns nullopt after reporting a problem, so callers carry on with other fields.
-class Reader {
- public:
-  explicit Reader(std::string file) : file_(std::move(file)) {}
-
-  void Error(const YAML::Mark& mark, const std::string& message) {
-    Diagnostic d{file_, 0, 0, message};
-    if (!mark.is_null()) {
-      d.line = mark.line + 1;
-      d.column = mark.column + 1;
-    }
-    diagnostics_.push_back(std::move(d));
-  }
-  void Error(const Field& field, const std::string& message) {
-    Error(MarkOf(field), field.path.empty() ? message : field.path + ": " + message);
-  }
-
-  bool ExpectMap(const Field& field) {
-    if (field.value.IsMap()) return true;
-    Error(field, "expected a map, got " + Describe(field.value));
-    return false;
-  }
-
-  std::optional<double> ReadNumber(const Field& field) {
-    if (!field.value.IsScalar()) {
-      Error(field, "expected a number, got " + Describe(field.value));
-      return std::nullopt;
-    }
-    double value = 0;
-    if (field.value.Tag() == "!" || !YAML::convert<double>::decode(field.value, value)) {
-      Error(field, "expected a number, got " + Describe(field.value));
-      return std::nullopt;
-    }
-    if (!std::isfinite(value)) {
-      Error(field, "expected a finite number, got " + Describe(field.value));
-      return std::nullopt;
-    }
-    return value;
-  }
-
-  std::optional<int> ReadInt(const Field& field, int lo, int hi) {
-    int value = 0;
-    if (!field.value.IsScalar() || field.value.Tag() == "!" || !YAML::convert<int>::decode(field.value, value)) {
-      Error(field, "expected an integer, got " + Describe(field.value));
-      return std::nullopt;
-    }
-    if (value < lo || value > hi) {
-      Error(field, "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " +
-                       std::to_string(value));
-      return std::nullopt;
-    }
-    return value;
-  }
-
-  /// Names appear in messages, pictures and file output, so they must be printable on one line.
-  std::optional<std::string> ReadName(const Field& field) {
-    if (!field.value.IsScalar() || field.value.Scalar().empty()) {
-      Error(field, "expected a non-empty name, got " + Describe(field.value));
-      return std::nullopt;
-    }
-    const std::string& name = field.value.Scalar();
-    if (std::any_of(name.begin(), name.end(), IsControl)) {
-      Error(field, "a name must not contain control characters, got " + Quoted(name));
-      return std::nullopt;
-    }
-    if (!IsUtf8(name)) {
-      Error(field, "a name must be valid UTF-8");
-      return std::nullopt;
-    }
-    return name;
-  }
-
-  /// A sequence of numbers; every bad element is reported.
-  std::optional<std::vector<double>> ReadNumbers(const Field& field) {
-    if (!field.value.IsSequence()) {
-      Error(field, "expected a sequence of numbers, got " + Describe(field.value));
-      return std::nullopt;
-    }
-    std::vector<double> numbers;
-    bool ok = true;
-    std::size_t i = 0;
-    for (const YAML::Node& element : field.value) {
-      const std::optional<double> number = ReadNumber(Element(field, i++, element));
-      ok = ok && number.has_value();
-      if (number) numbers.push_back(*number);
-    }
-    if (!ok) return std::nullopt;
-    return numbers;
-  }
-
-  std::vector<Diagnostic> TakeDiagnostics() {
-    std::stable_sort(diagnostics_.begin(), diagnostics_.end(), [](const Diagnostic& a, const Diagnostic& b) {
-      return std::pair(a.line, a.column) < std::pair(b.line, b.column);
-    });
-    return std::move(diagnostics_);
-  }
-
- private:
-  std::string file_;
-  std::vector<Diagnostic> diagnostics_;
-};
-
-/// The fields of a map node. Construction reports keys that are not scalars, duplicated, or not
-/// in `allowed` (with the nearest allowed key as a suggestion), so a typo is never ignored.
-class MapFields {
- public:
-  MapFields(Reader& reader, Field map, std::initializer_list<const char*> allowed)
-      : reader_(reader), map_(std::move(map)) {
-    const std::vector<std::string> allowed_keys(allowed.begin(), allowed.end());
-    for (const auto& pair : map_.value) {
-      // A copy: the node handle yaml-cpp's iterator proxies hand out dies with the proxy.
-      const YAML::Node key = pair.first;
-      if (!key.IsScalar()) {
-        reader_.Error(key.Mark(), Prefix() + "expected a field name, got " + Describe(key));
-        continue;
-      }
-      const std::string& name = key.Scalar();
-      const auto first = std::find_if(fields_.begin(), fields_.end(),
-                                      [&](const Field& f) { return f.key.Scalar() == name; });
-      if (first != fields_.end()) {
-        reader_.Error(key.Mark(), Prefix() + "duplicate field '" + name + "' (first given at line " +
-                                      std::to_string(first->key.Mark().line + 1) + ")");
-        continue;
-      }
-      if (std::find(allowed_keys.begin(), allowed_keys.end(), name) == allowed_keys.end()) {
-        reader_.Error(key.Mark(), Prefix() + "unknown field " + Quoted(name) + Suggestion(name, allowed_keys));
-      }
-      fields_.push_back({ChildPath(map_.path, name), key, pair.second});
-    }
-  }
-
-  std::optional<Field> Optional(const std::string& key) const {
-    for (const Field& field : fields_) {
-      if (field.key.Scalar() == key) return field;
-    }
-    return std::nullopt;
-  }
-
-  /// The field, or nullopt after reporting "missing field" at the map.
-  std::optional<Field> Required(const std::string& key) const {
-    std::optional<Field> field = Optional(key);
-    if (!field) reader_.Error(map_, "missing field '" + key + "'");
-    return field;
-  }
-
- private:
-  std::string Prefix() const { return map_.path.empty() ? "" : map_.path + ": "; }
-
-  static std::string Suggestion(const std::string& name, const std::vector<std::string>& allowed) {
-    std::string best;
-    std::size_t best_edits = kMaxSuggestionEdits + 1;
-    for (const std::string& candidate : allowed) {
-      const std::size_t edits = EditDistance(name, candidate);
-      if (edits < best_edits) {
-        best = candidate;
-        best_edits = edits;
-      }
-    }
-    if (!best.empty()) return " (did you mean '" + best + "'?)";
-    return " (allowed fields: " + JoinNames(allowed) + ")";
-  }
-
-  Reader& reader_;
-  Field map_;
-  std::vector<Field> fields_;  // first occurrence of each scalar key, in document order
-};
 
 std::optional<SceneSupport> ParseSupport(Reader& reader, const Field& field) {
   if (!reader.ExpectMap(field)) return std::nullopt;
@@ -642,18 +368,7 @@ std::optional<std::string> ParseGoal(Reader& reader, const Field& field, const s
 }  // namespace
 
 Scene ParseScene(const std::string& yaml_text, const std::string& file_name) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& e) {
-    Diagnostic d{file_name, 0, 0, "invalid YAML: " + Printable(e.msg)};
-    if (!e.mark.is_null()) {
-      d.line = e.mark.line + 1;
-      d.column = e.mark.column + 1;
-    }
-    throw InputError({d});
-  }
-  if (!root.IsDefined() || root.IsNull()) throw InputError({Diagnostic{file_name, 0, 0, "the scene file is empty"}});
+  const YAML::Node root = yaml::ParseDocument(yaml_text, file_name, "scene file");
 
   Reader reader(file_name);
   const Field top{"", YAML::Node(), root};
@@ -694,22 +409,7 @@ Scene ParseScene(const std::string& yaml_text, const std::string& file_name) {
 }
 
 Scene LoadScene(const std::string& path) {
-  const auto fail = [&](const std::string& message) { return InputError({Diagnostic{path, 0, 0, message}}); };
-  std::error_code error;
-  if (std::filesystem::is_directory(path, error)) throw fail("cannot read the scene file: it is a directory");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw fail(std::string("cannot open the scene file: ") + std::strerror(errno));
-  std::string text;
-  std::vector<char> buffer(1 << 16);
-  while (in) {
-    in.read(buffer.data(), static_cast<std::streamsize>(buffer.size()));
-    text.append(buffer.data(), static_cast<std::size_t>(in.gcount()));
-    if (text.size() > kMaxSceneFileBytes) {
-      throw fail("the scene file is larger than " + std::to_string(kMaxSceneFileBytes >> 20) + " MiB");
-    }
-  }
-  if (in.bad()) throw fail(std::string("cannot read the scene file: ") + std::strerror(errno));
-  return ParseScene(text, path);
+  return ParseScene(yaml::ReadInputFile(path, "scene file", kMaxSceneFileBytes), path);
 }
 
 }  // namespace pushgrasp::planner

@@ -9,6 +9,7 @@ add_library(pushgrasp_regions
   goal_region.cpp
   pushing_model.cpp
   hand_profile.cpp
+  disk_capture.cpp
 )
 add_library(pushgrasp::regions ALIAS pushgrasp_regions)
 target_link_libraries(pushgrasp_regions PUBLIC pushgrasp::geometry PRIVATE pushgrasp_warnings)

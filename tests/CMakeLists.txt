@@ -27,16 +27,18 @@ pushgrasp_test(geometry_property_tests
 
 pushgrasp_test(regions_unit_tests
   SOURCES unit/regions/soundness_test.cpp unit/regions/sliced_region_test.cpp unit/regions/pushing_model_test.cpp
+          unit/regions/disk_capture_test.cpp
   LIBS pushgrasp::regions)
 
 pushgrasp_test(regions_property_tests
   SOURCES property/regions/sliced_region_properties.cpp property/regions/pushing_model_properties.cpp
   LIBS pushgrasp::regions rapidcheck rapidcheck_gtest)
 
-# Scene loading, region reports and the pushgrasp command line. Bad-input fixtures live in
-# tests/data; the data dir is also compiled in for runs outside ctest.
+# Scene and hand file loading, region reports and the pushgrasp command line. Bad-input fixtures
+# live in tests/data; the data dir is also compiled in for runs outside ctest.
 pushgrasp_test(planner_unit_tests
-  SOURCES unit/planner/scene_test.cpp unit/planner/region_report_test.cpp unit/apps/cli_test.cpp
+  SOURCES unit/planner/scene_test.cpp unit/planner/hand_file_test.cpp unit/planner/region_report_test.cpp
+          unit/apps/cli_test.cpp
   LIBS pushgrasp::planner pushgrasp_cli nlohmann_json::nlohmann_json)
 target_compile_definitions(planner_unit_tests PRIVATE
   PUSHGRASP_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data"

@@ -1,0 +1,138 @@
+#pragma once
+/// Internal to planner/ (not a public header: it includes yaml-cpp, which the library links
+/// PRIVATE). The machinery the YAML loaders (scene files, hand files) share to turn a document
+/// into located diagnostics: typed reads that report what is wrong, maps whose unknown,
+/// misspelt and duplicate keys are reported, and file reading with the loaders' common limits.
+
+#include <yaml-cpp/yaml.h>
+
+#include <cstddef>
+#include <initializer_list>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "geometry/diagnostics.hpp"
+
+namespace pushgrasp::planner::yaml {
+
+/// Scalars quoted in a message are cut to this many characters.
+inline constexpr std::size_t kMaxQuotedChars = 40;
+/// A misspelt field is matched to an allowed one at most this many edits away.
+inline constexpr std::size_t kMaxSuggestionEdits = 2;
+
+/// A node of the document and where it hangs: `key` is the map key it is the value of (a null
+/// node for the root and sequence elements), `path` names it in messages ("objects[1].pose").
+struct Field {
+  std::string path;
+  YAML::Node key;
+  YAML::Node value;
+};
+
+/// Where to point at for a field: its value, unless the value is null (then yaml-cpp marks the
+/// start of whatever follows, often the next line), in which case its key.
+YAML::Mark MarkOf(const Field& field);
+
+/// An ASCII control character (below 0x20, or DEL).
+bool IsControl(char c);
+
+/// Well-formed UTF-8 (no overlong forms, surrogates or code points past U+10FFFF).
+bool IsUtf8(const std::string& text);
+
+/// `text` with control characters shown as escapes, so that every diagnostic stays on one line.
+std::string Printable(const std::string& text);
+
+/// `text` quoted for a message, cut to kMaxQuotedChars.
+std::string Quoted(const std::string& text);
+
+/// What a node is, for "expected X, got Y" messages.
+std::string Describe(const YAML::Node& node);
+
+/// `value` as ostream prints it (6 significant digits).
+std::string FormatNumber(double value);
+
+/// "1 number", "3 numbers".
+std::string CountOfNumbers(std::size_t n);
+
+/// "parent.key", or "key" at the root.
+std::string ChildPath(const std::string& parent, const std::string& key);
+
+/// Element `index` (0-based) of the sequence `sequence`: path "sequence[index]", no key.
+Field Element(const Field& sequence, std::size_t index, const YAML::Node& value);
+
+/// Levenshtein distance (insertions, deletions, substitutions of single bytes).
+std::size_t EditDistance(const std::string& a, const std::string& b);
+
+/// "a, b, c".
+std::string JoinNames(const std::vector<std::string>& names);
+
+/// Collects diagnostics for one file and reads typed values, reporting what is wrong with them.
+/// Each Read* returns nullopt after reporting a problem, so callers carry on with other fields.
+class Reader {
+ public:
+  explicit Reader(std::string file) : file_(std::move(file)) {}
+
+  /// Reports `message` at `mark` (no location if the mark is null).
+  void Error(const YAML::Mark& mark, const std::string& message);
+  /// Reports "path: message" at MarkOf(field) ("message" alone for the root).
+  void Error(const Field& field, const std::string& message);
+
+  /// True if the field is a map; otherwise reports "expected a map".
+  bool ExpectMap(const Field& field);
+
+  /// A finite number (a quoted scalar is a string, not a number).
+  std::optional<double> ReadNumber(const Field& field);
+
+  /// An integer in [lo, hi].
+  std::optional<int> ReadInt(const Field& field, int lo, int hi);
+
+  /// A non-empty, valid UTF-8 scalar without control characters: names appear in messages,
+  /// pictures and file output, so they must be printable on one line.
+  std::optional<std::string> ReadName(const Field& field);
+
+  /// A sequence of numbers; every bad element is reported.
+  std::optional<std::vector<double>> ReadNumbers(const Field& field);
+
+  /// The diagnostics reported so far, sorted by position (stable), leaving none.
+  std::vector<geometry::Diagnostic> TakeDiagnostics();
+
+ private:
+  std::string file_;
+  std::vector<geometry::Diagnostic> diagnostics_;
+};
+
+/// The fields of a map node. Construction reports keys that are not scalars, duplicated, or not
+/// in `allowed` (with the nearest allowed key as a suggestion), so a typo is never ignored.
+/// Precondition: `map.value` is a map (see Reader::ExpectMap). Keeps a reference to `reader`.
+class MapFields {
+ public:
+  MapFields(Reader& reader, Field map, std::initializer_list<const char*> allowed);
+
+  /// The field, or nullopt if the map does not have it.
+  std::optional<Field> Optional(const std::string& key) const;
+
+  /// The field, or nullopt after reporting "missing field" at the map.
+  std::optional<Field> Required(const std::string& key) const;
+
+ private:
+  std::string Prefix() const;
+  static std::string Suggestion(const std::string& name, const std::vector<std::string>& allowed);
+
+  Reader& reader_;
+  Field map_;
+  std::vector<Field> fields_;  // first occurrence of each scalar key, in document order
+};
+
+/// The root node of the YAML document `text`. Throws geometry::InputError with one diagnostic
+/// for a syntax error ("invalid YAML: ...", located at yaml-cpp's mark) or for a document with
+/// no content ("the <what> is empty", no location; e.g. what = "scene file"). The root returned
+/// is defined and not null.
+YAML::Node ParseDocument(const std::string& text, const std::string& file_name, const std::string& what);
+
+/// The contents of the file at `path`. Throws geometry::InputError (one diagnostic naming
+/// `path`, no location) when it is a directory, cannot be opened or read, or exceeds
+/// `max_bytes` ("the <what> is larger than N MiB", N = max_bytes / 2^20).
+std::string ReadInputFile(const std::string& path, const std::string& what, std::size_t max_bytes);
+
+}  // namespace pushgrasp::planner::yaml
