@@ -10,6 +10,7 @@ add_library(pushgrasp_regions
   pushing_model.cpp
   hand_profile.cpp
   disk_capture.cpp
+  capture_region.cpp
 )
 add_library(pushgrasp::regions ALIAS pushgrasp_regions)
 target_link_libraries(pushgrasp_regions PUBLIC pushgrasp::geometry PRIVATE pushgrasp_warnings)

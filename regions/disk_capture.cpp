@@ -115,7 +115,10 @@ DiskCapture::InnerPolygonResult DiskCapture::InnerPolygon(double distance, doubl
   tolerance = std::max(tolerance, kMinTolerance);
   InnerPolygonResult result;
   const double d = distance - kMargin;  // the travel the top chain is computed for
-  if (!(d > 2 * kMargin)) return result;
+  if (!(d > 2 * kMargin)) {
+    result.certified_gap = INFINITY;  // C(a, d) is at most a sliver on the palm line
+    return result;
+  }
   const double g = GapHalfWidth(), R = radius_, L = tip_y_, rho = rho_, h = half_aperture_;
   const double slide_budget = d - (L - R);  // travel left for sliding round a fingertip
   const double mu = push_.mu, k = push_.K();

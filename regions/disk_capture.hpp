@@ -56,8 +56,9 @@ class DiskCapture {
   double RequiredTravel(double x, double y) const;
 
   struct InnerPolygonResult {
-    geometry::PolygonSet polygon;  ///< inside C(a, d); empty if d <= 0
-    double certified_gap = 0;      ///< every point of C(a, d) lies within this of the polygon
+    geometry::PolygonSet polygon;  ///< inside C(a, d); empty if d <= 2e-9 m
+    /// Every point of C(a, d) lies within this of the polygon (+infinity when it is empty).
+    double certified_gap = 0;
     int pieces = 0;                ///< vertices of each fingertip band's bottom chain
   };
   /// Inner polygon of C(a, d) (positions of the centre), refined until the certified gap is at

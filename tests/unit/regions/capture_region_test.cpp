@@ -1,0 +1,128 @@
+// The planner-facing capture API for cylinders: parameter ranges, the minimum push distance
+// (certified by exact containment, within a few tolerances of its lower bound), the outer
+// bounds on nu along the push, and the direct-grasp region.
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "regions/capture_region.hpp"
+#include "regions/disk_capture.hpp"
+#include "support/sampling.hpp"
+
+namespace pushgrasp::regions {
+namespace {
+
+using testing::Uniform;
+
+HandGeometry Hand() {
+  HandGeometry hand;
+  hand.name = "test";
+  hand.palm_width = 0.28;
+  hand.finger_radius = 0.012;
+  hand.finger_length = 0.09;
+  hand.wrist_length = 0.12;
+  hand.pushing_height = 0.03;
+  hand.apertures = {0.08, 0.10, 0.12, 0.14, 0.16, 0.18, 0.20, 0.22, 0.24};
+  return hand;
+}
+
+const ObjectShape kCan = ObjectShape::Cylinder(0.033, 0.12);
+
+SlicedRegion DiskRegion(const Vec2& centre, double radius) {
+  return SlicedRegion::FullCircle(PolygonSet::Disk(centre, radius, 32, Bound::kOuter));
+}
+
+TEST(CaptureRegionTest, DefaultRangesAreValidAndConservative) {
+  const PushParameterRanges ranges = PushParameterRanges::Defaults(kCan);
+  EXPECT_NO_THROW(ranges.Validate(kCan));
+  EXPECT_DOUBLE_EQ(ranges.c_hi, kCan.radius());
+  EXPECT_DOUBLE_EQ(ranges.mu_hi, 1.0);
+  PushParameterRanges bad = ranges;
+  bad.mu_lo = 2;
+  EXPECT_THROW(bad.Validate(kCan), std::invalid_argument);
+  bad = ranges;
+  bad.c_hi = 2 * kCan.radius();
+  EXPECT_THROW(bad.Validate(kCan), std::invalid_argument);
+  bad = ranges;
+  bad.cof_offsets = {Vec2(0.01, 0)};
+  EXPECT_THROW(bad.Validate(kCan), std::invalid_argument);
+}
+
+TEST(CaptureRegionTest, MinimumPushDistanceIsCertifiedAndNearItsLowerBound) {
+  const PushParameterRanges ranges = PushParameterRanges::Defaults(kCan);
+  const CaptureOptions options;
+  for (const double aperture : {0.10, 0.16, 0.24}) {
+    for (const Vec2& centre : {Vec2(0, 0.20), Vec2(0.02, 0.15), Vec2(-0.03, 0.3)}) {
+      const SlicedRegion u = DiskRegion(centre, 0.015);
+      const MinimumPushDistance m = MinimumPushDistanceFor(u, kCan, Hand(), aperture, ranges, 1.0, options);
+      ASSERT_TRUE(m.possible) << m.reason;
+      EXPECT_TRUE(PushGraspCaptureRegionInner(kCan, Hand(), aperture, m.distance, ranges, options).region.Contains(u));
+      EXPECT_GE(m.distance, m.lower_bound);
+      EXPECT_LE(m.distance, m.lower_bound + 4 * options.tolerance) << "aperture " << aperture;
+      // Nothing shorter than the lower bound captures U's farthest vertex.
+      EXPECT_FALSE(PushGraspCaptureRegionInner(kCan, Hand(), aperture, m.lower_bound - 1e-6, ranges, options)
+                       .region.Contains(u));
+    }
+  }
+}
+
+TEST(CaptureRegionTest, MinimumPushDistanceReportsImpossiblePushes) {
+  const PushParameterRanges ranges = PushParameterRanges::Defaults(kCan);
+  // Straddling a fingertip head-on, penetrating the palm, beyond the maximum distance.
+  for (const auto& [u, why] : {std::pair{DiskRegion({0.08, 0.3}, 0.01), "head-on"},
+                               std::pair{DiskRegion({0.0, 0.03}, 0.01), "penetrating"},
+                               std::pair{DiskRegion({0.0, 2.0}, 0.01), "too far"}}) {
+    const MinimumPushDistance m = MinimumPushDistanceFor(u, kCan, Hand(), 0.16, ranges, 1.0);
+    EXPECT_FALSE(m.possible) << why;
+    EXPECT_FALSE(m.reason.empty()) << why;
+  }
+}
+
+TEST(CaptureRegionTest, NuStartsAroundTheCaptureRegionAndEndsInTheHand) {
+  const PushParameterRanges ranges = PushParameterRanges::Defaults(kCan);
+  const double d = 0.15;
+  const auto nu = UncertaintyDuringPushOuter(kCan, Hand(), 0.16, d, ranges, 10);
+  ASSERT_EQ(nu.size(), 11u);
+  EXPECT_EQ(nu.front().travel, 0.0);
+  EXPECT_EQ(nu.back().travel, d);
+  EXPECT_TRUE(nu.front().region.Contains(PushGraspCaptureRegionInner(kCan, Hand(), 0.16, d, ranges).region));
+  EXPECT_TRUE(InHandRegionOuter(kCan, Hand(), 0.16).Contains(nu.back().region));
+  for (std::size_t k = 1; k < nu.size(); ++k) {
+    EXPECT_TRUE(nu[k - 1].region.Contains(nu[k].region)) << "nu shrinks, step " << k;
+  }
+}
+
+TEST(CaptureRegionTest, DirectGraspSamplesFitBetweenTheFingers) {
+  std::mt19937_64 rng(3);
+  const HandGeometry hand = Hand();
+  for (const ObjectShape& shape : {kCan, ObjectShape::Box(0.10, 0.06, 0.2)}) {
+    const SlicedRegion region = DirectGraspRegionInner(shape, hand, 0.24);
+    ASSERT_FALSE(region.IsEmpty()) << shape.Describe();
+    int checked = 0;
+    for (const Slice& slice : region.slices()) {
+      const geometry::Box2d box = slice.xy.Bounds();
+      for (int i = 0; i < 400; ++i) {
+        const Vec2 p(Uniform(rng, box.min.x(), box.max.x()), Uniform(rng, box.min.y(), box.max.y()));
+        if (!slice.xy.ContainsPoint(p)) continue;
+        const double theta = Uniform(rng, slice.theta.lo, slice.theta.hi);
+        ++checked;
+        EXPECT_LE(p.y(), hand.finger_length - hand.finger_radius);
+        for (int k = 0; k < 16; ++k) {  // boundary points of the footprint stay in the zone
+          const Vec2 f = p + testing::Rotate(theta, shape.IsRotationallySymmetric()
+                                                        ? Vec2(shape.radius() * std::cos(k * M_PI / 8),
+                                                               shape.radius() * std::sin(k * M_PI / 8))
+                                                        : Vec2((k % 2 ? 0.5 : -0.5) * shape.size_x(),
+                                                               (k / 2 % 2 ? 0.5 : -0.5) * shape.size_y()));
+          EXPECT_LE(std::abs(f.x()), 0.12 - hand.finger_radius + 1e-12);
+          EXPECT_GE(f.y(), -1e-12);
+          EXPECT_LE(f.y(), hand.finger_length + 1e-12);
+        }
+      }
+    }
+    EXPECT_GT(checked, 100) << shape.Describe();
+  }
+}
+
+}  // namespace
+}  // namespace pushgrasp::regions
