@@ -1,6 +1,13 @@
 # The `pushgrasp` command line. The logic is the pushgrasp_cli library, so tests call it
 # in-process; the executable only forwards argv.
-add_library(pushgrasp_cli pushgrasp/cli.cpp)
+add_library(pushgrasp_cli
+  pushgrasp/cli.cpp
+  pushgrasp/output.cpp
+  pushgrasp/regions_command.cpp
+  pushgrasp/simulate_command.cpp
+  pushgrasp/drawing.cpp
+  pushgrasp/capture_command.cpp
+)
 target_link_libraries(pushgrasp_cli
   PUBLIC pushgrasp::planner
   PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json pushgrasp_warnings)

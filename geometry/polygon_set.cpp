@@ -314,6 +314,17 @@ PolygonSet PolygonSet::Reflected() const {
       internal::MapVertices(impl_->polygons, [](const Point& p) { return Point(-p.x(), -p.y()); }));
 }
 
+PolygonSet PolygonSet::MirroredX() const {
+  std::vector<Pwh> mirrored =
+      internal::MapVertices(impl_->polygons, [](const Point& p) { return Point(-p.x(), p.y()); });
+  // A reflection turns every ring round; turn them back so outer rings stay counter-clockwise.
+  for (Pwh& pwh : mirrored) {
+    pwh.outer_boundary().reverse_orientation();
+    for (auto hole = pwh.holes_begin(); hole != pwh.holes_end(); ++hole) hole->reverse_orientation();
+  }
+  return PolygonSetAccess::Make(std::move(mirrored));
+}
+
 PolygonSet PolygonSet::ConvexHull() const {
   std::vector<Point> points;
   for (const Pwh& pwh : impl_->polygons) {

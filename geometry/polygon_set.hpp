@@ -90,6 +90,8 @@ class PolygonSet {
   PolygonSet Transformed(const RigidTransform2& transform) const;
   /// The point reflection -P = { -p : p in P }.
   PolygonSet Reflected() const;
+  /// The mirror image across the y axis, (x, y) -> (-x, y) (exact).
+  PolygonSet MirroredX() const;
 
   /// The convex hull (exact).
   PolygonSet ConvexHull() const;

@@ -4,6 +4,7 @@ add_library(pushgrasp_planner
   yaml_reader.cpp
   scene.cpp
   hand_file.cpp
+  simulation_file.cpp
   region_report.cpp
 )
 add_library(pushgrasp::planner ALIAS pushgrasp_planner)

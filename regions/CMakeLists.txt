@@ -8,9 +8,12 @@ add_library(pushgrasp_regions
   volume.cpp
   goal_region.cpp
   pushing_model.cpp
+  parameter_ranges.cpp
   hand_profile.cpp
+  push_simulator.cpp
   disk_capture.cpp
   capture_region.cpp
+  box_capture.cpp
 )
 add_library(pushgrasp::regions ALIAS pushgrasp_regions)
 target_link_libraries(pushgrasp_regions PUBLIC pushgrasp::geometry PRIVATE pushgrasp_warnings)

@@ -2,12 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <optional>
 #include <stdexcept>
 #include <string>
 
+#include "regions/box_capture.hpp"
 #include "regions/disk_capture.hpp"
-#include "regions/pushing_model.hpp"
 
 namespace pushgrasp::regions {
 
@@ -29,139 +30,272 @@ std::vector<ThetaInterval> Slicing(const ObjectShape& shape, const CaptureOption
   return slicing;
 }
 
-DiskCapture MakeDiskCapture(const ObjectShape& shape, const HandGeometry& hand, double aperture,
-                            const PushParameterRanges& ranges) {
-  ranges.Validate(shape);
-  return DiskCapture(shape.radius(), hand, aperture, ranges.mu_hi, ranges.c_hi);
+/// A slice interval up to the box's symmetries: a half turn (the rectangle maps onto itself)
+/// and the mirror x -> -x, theta -> -theta (the hand is symmetric). `mirrored` says whether
+/// the representative's region must be mirrored to give this slice's.
+struct Representative {
+  long long key;  // the representative's lower end in units of 1e-9 rad
+  ThetaInterval theta;
+  bool mirrored;
+};
+
+
+Representative RepresentativeOf(const ThetaInterval& t, bool use_mirror) {
+  std::vector<Representative> variants;
+  for (const bool mirror : {false, true}) {
+    if (mirror && !use_mirror) continue;
+    const double lo = mirror ? -t.hi : t.lo, hi = mirror ? -t.lo : t.hi;
+    for (const double shift : {0.0, M_PI, -M_PI}) {
+      const double a = lo + shift, b = hi + shift;
+      if (a < -M_PI - 1e-12 || b > M_PI + 1e-12) continue;
+      variants.push_back({std::llround(a * 1e9), {std::max(-M_PI, a), std::min(M_PI, b)}, mirror});
+    }
+  }
+  return *std::min_element(variants.begin(), variants.end(),
+                           [](const Representative& x, const Representative& y) { return x.key < y.key; });
 }
 
-void RequireCylinder(const ObjectShape& shape, const char* what) {
-  Require(shape.kind() == ObjectShape::Kind::kCylinder,
-          std::string(what) + ": only cylinders are supported so far, got " + shape.Describe());
+CaptureTrace MirroredTrace(const CaptureTrace& trace, const ThetaInterval& theta) {
+  CaptureTrace mirrored;
+  mirrored.theta = theta;
+  for (std::size_t i = trace.x.size(); i-- > 0;) {
+    mirrored.x.push_back(-trace.x[i]);
+    mirrored.top.push_back(trace.top[i]);
+  }
+  return mirrored;
 }
 
 }  // namespace
 
-PushParameterRanges PushParameterRanges::Defaults(const ObjectShape& shape) {
+struct PushGraspCapture::Impl {
+  ObjectShape shape;
+  HandGeometry hand;
+  double aperture;
   PushParameterRanges ranges;
-  ranges.c_lo = LimitSurfaceC(shape, PressureModel::kUniform) / 2;
-  ranges.c_hi = shape.BoundingRadius();
-  return ranges;
-}
+  CaptureOptions options;
+  std::vector<ThetaInterval> slicing;
+  std::optional<DiskCapture> disk;
+  std::optional<BoxCapture> box;
+  bool mirror_symmetric = false;  // every COF at the centre
+  // Box caches, by representative slice (see RepresentativeOf).
+  mutable std::map<long long, CaptureTrace> traces;
+  mutable std::map<long long, PolygonSet> fronts;
 
-void PushParameterRanges::Validate(const ObjectShape& shape) const {
-  Require(std::isfinite(mu_lo) && std::isfinite(mu_hi) && 0 <= mu_lo && mu_lo <= mu_hi,
-          "parameter ranges: need 0 <= mu_lo <= mu_hi (finite), got [" + std::to_string(mu_lo) + ", " +
-              std::to_string(mu_hi) + "]");
-  Require(std::isfinite(c_lo) && std::isfinite(c_hi) && 0 < c_lo && c_lo <= c_hi &&
-              c_hi <= shape.BoundingRadius() * (1 + 1e-12),
-          "parameter ranges: need 0 < c_lo <= c_hi <= the bounding radius " + std::to_string(shape.BoundingRadius()) +
-              " m (no pressure distribution has more), got [" + std::to_string(c_lo) + ", " + std::to_string(c_hi) + "]");
-  Require(!cof_offsets.empty(), "parameter ranges: cof_offsets must not be empty");
-  for (const Vec2& cof : cof_offsets) {
-    Require(cof.allFinite() && shape.FootprintContains(cof), "parameter ranges: the centre of friction (" +
-                                                                 std::to_string(cof.x()) + ", " + std::to_string(cof.y()) +
-                                                                 ") is outside the footprint");
-    Require(!shape.IsRotationallySymmetric() || cof.isZero(),
-            "parameter ranges: a cylinder's centre of friction must be its centre (the closed form assumes it)");
+  Impl(const ObjectShape& s, const HandGeometry& h, double a, const PushParameterRanges& r, const CaptureOptions& o)
+      : shape(s), hand(h), aperture(a), ranges(r), options(o), slicing(Slicing(s, o)) {
+    ranges.Validate(shape);
+    if (shape.kind() == ObjectShape::Kind::kCylinder) {
+      disk.emplace(shape.radius(), hand, aperture, ranges.mu_hi, ranges.c_hi);
+    } else {
+      box.emplace(shape, hand, aperture, ranges, options.box ? *options.box : BoxCaptureOptions{});
+      mirror_symmetric = std::all_of(ranges.cof_offsets.begin(), ranges.cof_offsets.end(),
+                                     [](const Vec2& c) { return c.isZero(); });
+    }
   }
+
+  double Tolerance(double disk_gap) const {
+    if (disk) return disk_gap;
+    const BoxCaptureOptions o = options.box ? *options.box : BoxCaptureOptions{};
+    return std::max(o.x_resolution, o.y_tolerance) + box->SimulationMargin();
+  }
+
+  /// The box's trace and front region on slice t, from the caches.
+  std::pair<CaptureTrace, PolygonSet> BoxSlice(const ThetaInterval& t) const {
+    // The front region needs no COF symmetry: it is geometry only.
+    const Representative geometric = RepresentativeOf(t, true);
+    auto front = fronts.find(geometric.key);
+    if (front == fronts.end()) front = fronts.emplace(geometric.key, box->FrontRegion(geometric.theta)).first;
+    PolygonSet front_here = geometric.mirrored ? front->second.MirroredX() : front->second;
+    const Representative mechanical = RepresentativeOf(t, mirror_symmetric);
+    auto trace = traces.find(mechanical.key);
+    if (trace == traces.end()) trace = traces.emplace(mechanical.key, box->Trace(mechanical.theta)).first;
+    CaptureTrace trace_here = mechanical.mirrored ? MirroredTrace(trace->second, t) : trace->second;
+    trace_here.theta = t;
+    return {std::move(trace_here), std::move(front_here)};
+  }
+
+  CaptureRegion RegionOn(double distance, const std::vector<ThetaInterval>& slices) const {
+    Require(std::isfinite(distance) && distance >= 0, "push distance must be finite and >= 0");
+    CaptureRegion result;
+    result.aperture = aperture;
+    result.distance = distance;
+    if (disk) {
+      DiskCapture::InnerPolygonResult inner = disk->InnerPolygon(distance, options.tolerance);
+      result.region = SlicedRegion::FullCircle(std::move(inner.polygon));
+      result.tolerance = Tolerance(inner.certified_gap);
+      result.method = "closed form (disk sliding round the fingertips at mu_hi, c_hi)";
+      return result;
+    }
+    std::vector<Slice> out;
+    for (const ThetaInterval& t : slices) {
+      const auto [trace, front] = BoxSlice(t);
+      out.push_back({t, box->SliceRegion(trace, front, distance)});
+    }
+    result.region = SlicedRegion(std::move(out));
+    result.tolerance = Tolerance(0);
+    result.method = "boundary tracing with the simulator (worst of the parameter extremes)";
+    return result;
+  }
+
+  std::vector<ThetaInterval> SlicesOver(const ThetaInterval& theta) const {
+    std::vector<ThetaInterval> over;
+    for (const ThetaInterval& t : slicing) {
+      if (t.lo <= theta.hi && theta.lo <= t.hi) over.push_back(t);
+    }
+    return over;
+  }
+};
+
+PushGraspCapture::PushGraspCapture(const ObjectShape& shape, const HandGeometry& hand, double aperture,
+                                   const PushParameterRanges& ranges, const CaptureOptions& options)
+    : impl_(std::make_unique<Impl>(shape, hand, aperture, ranges, options)) {}
+PushGraspCapture::~PushGraspCapture() = default;
+PushGraspCapture::PushGraspCapture(PushGraspCapture&&) noexcept = default;
+PushGraspCapture& PushGraspCapture::operator=(PushGraspCapture&&) noexcept = default;
+
+CaptureRegion PushGraspCapture::Region(double distance) const { return impl_->RegionOn(distance, impl_->slicing); }
+
+CaptureRegion PushGraspCapture::RegionOver(double distance, const ThetaInterval& theta) const {
+  return impl_->RegionOn(distance, impl_->SlicesOver(theta));
 }
 
-CaptureRegion PushGraspCaptureRegionInner(const ObjectShape& shape, const HandGeometry& hand, double aperture,
-                                          double distance, const PushParameterRanges& ranges,
-                                          const CaptureOptions& options) {
-  RequireCylinder(shape, "PushGraspCaptureRegionInner");
-  Require(std::isfinite(distance) && distance >= 0, "push distance must be finite and >= 0");
-  const DiskCapture capture = MakeDiskCapture(shape, hand, aperture, ranges);
-  DiskCapture::InnerPolygonResult inner = capture.InnerPolygon(distance, options.tolerance);
-  CaptureRegion result;
-  result.region = SlicedRegion::FullCircle(std::move(inner.polygon));
-  result.aperture = aperture;
-  result.distance = distance;
-  result.tolerance = inner.certified_gap;
-  result.method = "closed form (disk sliding round the fingertips, mu_hi and c_hi)";
-  return result;
+int PushGraspCapture::Simulations() const {
+  int total = 0;
+  for (const auto& [key, trace] : impl_->traces) total += trace.simulations;
+  return total;
 }
 
-MinimumPushDistance MinimumPushDistanceFor(const SlicedRegion& uncertainty_in_hand, const ObjectShape& shape,
-                                           const HandGeometry& hand, double aperture,
-                                           const PushParameterRanges& ranges, double max_distance,
-                                           const CaptureOptions& options) {
-  RequireCylinder(shape, "MinimumPushDistanceFor");
+MinimumPushDistance PushGraspCapture::MinimumDistance(const SlicedRegion& uncertainty_in_hand,
+                                                      double max_distance) const {
   Require(std::isfinite(max_distance) && max_distance > 0, "max_distance must be finite and > 0");
-  const DiskCapture capture = MakeDiskCapture(shape, hand, aperture, ranges);
   MinimumPushDistance result;
   if (uncertainty_in_hand.IsEmpty()) {
     result.possible = true;
     return result;
   }
-  const PolygonSet positions = uncertainty_in_hand.Projection();
-  // The required travel D is convex along segments wherever the capture region's top is
-  // concave, so its maximum over U is usually at a vertex; that is a lower bound in any case.
-  auto raise_to_ring = [&](const geometry::Ring2d& ring) {
-    for (const Vec2& v : ring) result.lower_bound = std::max(result.lower_bound, capture.RequiredTravel(v.x(), v.y()));
-  };
-  for (const geometry::PolygonWithHoles2d& polygon : positions.ToDoubles()) {
-    raise_to_ring(polygon.outer);
-    for (const geometry::Ring2d& hole : polygon.holes) raise_to_ring(hole);
+  const double tolerance = impl_->options.tolerance;
+  std::vector<ThetaInterval> needed;
+  for (const Slice& s : uncertainty_in_hand.slices()) {
+    for (const ThetaInterval& t : impl_->SlicesOver(s.theta)) {
+      if (std::find(needed.begin(), needed.end(), t) == needed.end()) needed.push_back(t);
+    }
   }
-  if (!std::isfinite(result.lower_bound)) {
-    result.reason = "U reaches poses no push captures (outside the fingers, head-on at a fingertip, or penetrating the hand)";
-    return result;
+  auto contains = [&](double d) { return impl_->RegionOn(d, needed).region.Contains(uncertainty_in_hand); };
+  if (impl_->disk) {
+    // D is convex along segments wherever the region's top is concave, so its maximum over U
+    // is usually at a vertex; a lower bound in any case.
+    const PolygonSet positions = uncertainty_in_hand.Projection();
+    auto raise_to_ring = [&](const geometry::Ring2d& ring) {
+      for (const Vec2& v : ring) {
+        result.lower_bound = std::max(result.lower_bound, impl_->disk->RequiredTravel(v.x(), v.y()));
+      }
+    };
+    for (const geometry::PolygonWithHoles2d& polygon : positions.ToDoubles()) {
+      raise_to_ring(polygon.outer);
+      for (const geometry::Ring2d& hole : polygon.holes) raise_to_ring(hole);
+    }
+    if (!std::isfinite(result.lower_bound)) {
+      result.reason =
+          "U reaches poses no push captures (outside the fingers, head-on at a fingertip, or penetrating the hand)";
+      return result;
+    }
   }
   if (result.lower_bound > max_distance) {
     result.reason = "U needs a push of at least " + std::to_string(result.lower_bound) + " m, more than the maximum " +
                     std::to_string(max_distance) + " m";
     return result;
   }
-  // Certify by exact containment, stepping up from the lower bound by growing multiples of
-  // the tolerance (the region's top lies within the tolerance of the exact one).
-  for (double step = options.tolerance;; step *= 2) {
-    const double d = std::min(max_distance, result.lower_bound + step);
-    if (capture.InnerPolygon(d, options.tolerance).polygon.Contains(positions)) {
-      result.possible = true;
-      result.distance = d;
-      return result;
-    }
-    if (d >= max_distance) break;
+  if (!contains(max_distance)) {
+    result.reason = "U is not inside the capture region even at the maximum push distance " +
+                    std::to_string(max_distance) + " m (it penetrates the hand, reaches past the fingers, or "
+                    "holds poses that escape)";
+    return result;
   }
-  result.reason = "U is not inside the capture region even at the maximum push distance (it penetrates the hand or "
-                  "reaches past the fingers)";
+  result.possible = true;
+  if (impl_->disk) {
+    // Step up from the lower bound by growing multiples of the tolerance (the region's top is
+    // within it of the exact one), then certify by exact containment.
+    for (double step = tolerance;; step *= 2) {
+      const double d = std::min(max_distance, result.lower_bound + step);
+      if (d >= max_distance || contains(d)) {
+        result.distance = d;
+        return result;
+      }
+    }
+  }
+  // Boxes: bisection on d; containment is monotone because regions nest exactly in d.
+  double lo = 0, hi = max_distance;
+  while (hi - lo > tolerance) {
+    const double mid = (lo + hi) / 2;
+    (contains(mid) ? hi : lo) = mid;
+  }
+  result.lower_bound = lo;
+  result.distance = hi;
   return result;
 }
 
-std::vector<UncertaintyAlongPush> UncertaintyDuringPushOuter(const ObjectShape& shape, const HandGeometry& hand,
-                                                             double aperture, double distance,
-                                                             const PushParameterRanges& ranges, int steps,
-                                                             const CaptureOptions& options) {
-  RequireCylinder(shape, "UncertaintyDuringPushOuter");
+std::vector<UncertaintyAlongPush> PushGraspCapture::UncertaintyDuringPush(double distance, int steps) const {
   Require(steps >= 1, "steps must be >= 1");
   Require(std::isfinite(distance) && distance >= 0, "push distance must be finite and >= 0");
-  const DiskCapture capture = MakeDiskCapture(shape, hand, aperture, ranges);
-  const SlicedRegion in_hand = InHandRegionOuter(shape, hand, aperture, options.tolerance, options);
+  const SlicedRegion in_hand = InHandOuter(impl_->options.tolerance);
   std::vector<UncertaintyAlongPush> along;
   for (int k = 0; k <= steps; ++k) {
     const double travel = k == steps ? distance : distance * k / steps;
-    const DiskCapture::InnerPolygonResult inner = capture.InnerPolygon(distance - travel, options.tolerance);
-    // C(a, d - s) lies within the certified gap of its inner polygon; when that is empty, it is
-    // at most the contact line on the palm, which the in-hand region covers.
-    SlicedRegion region = in_hand;
-    if (!inner.polygon.IsEmpty()) {
-      region = region.Union(
-          SlicedRegion::FullCircle(inner.polygon.DilatedByDisk(inner.certified_gap, geometry::Bound::kOuter)));
+    const CaptureRegion c = Region(distance - travel);
+    // C(a, d - s) lies within the tolerance of its inner region; when that is empty, it is at
+    // most the contact line on the palm, which the in-hand region covers.
+    std::vector<Slice> grown;
+    for (const Slice& slice : c.region.slices()) {
+      if (std::isfinite(c.tolerance)) {
+        grown.push_back({slice.theta, slice.xy.DilatedByDisk(c.tolerance, geometry::Bound::kOuter)});
+      }
     }
-    along.push_back({travel, std::move(region)});
+    along.push_back({travel, in_hand.Union(SlicedRegion(std::move(grown)))});
   }
   return along;
 }
 
-SlicedRegion InHandRegionOuter(const ObjectShape& shape, const HandGeometry& hand, double aperture, double tolerance,
-                               const CaptureOptions& /*options*/) {
-  RequireCylinder(shape, "InHandRegionOuter");
+SlicedRegion PushGraspCapture::InHandOuter(double tolerance) const {
   Require(std::isfinite(tolerance) && tolerance > 0, "tolerance must be finite and > 0");
-  const DiskCapture capture(shape.radius(), hand, aperture, 0.0, shape.radius());
-  const double g = capture.GapHalfWidth() + tolerance, r = shape.radius();
-  return SlicedRegion::FullCircle(PolygonSet::Rectangle({-g, r - tolerance}, {g, r + tolerance}));
+  const Impl& m = *impl_;
+  if (m.disk) {
+    const double g = m.disk->GapHalfWidth() + tolerance, r = m.shape.radius();
+    return SlicedRegion::FullCircle(PolygonSet::Rectangle({-g, r - tolerance}, {g, r + tolerance}));
+  }
+  // Captured boxes touch the palm with the footprint inside the strip. Per slice: the centre's
+  // |x| is at most the strip's half-width minus the smallest half-extent in x over the slice
+  // (exact: the half-extents are concave between quarter turns, so their minimum is at an end
+  // or a quarter turn), and its y lies between the smallest half-extent in y and the largest
+  // (bounded by the samples plus the bounding radius times half their spacing).
+  const double sx = m.shape.size_x() / 2, sy = m.shape.size_y() / 2, br = m.shape.BoundingRadius();
+  const double strip = m.aperture / 2 - m.hand.finger_radius;
+  auto extent_x = [&](double t) { return sx * std::abs(std::cos(t)) + sy * std::abs(std::sin(t)); };
+  auto extent_y = [&](double t) { return sx * std::abs(std::sin(t)) + sy * std::abs(std::cos(t)); };
+  std::vector<Slice> slices;
+  for (const ThetaInterval& t : m.slicing) {
+    std::vector<double> corners = {t.lo, t.hi};
+    for (int q = -4; q <= 4; ++q) {
+      if (q * M_PI / 2 > t.lo && q * M_PI / 2 < t.hi) corners.push_back(q * M_PI / 2);
+    }
+    double min_x = INFINITY, min_y = INFINITY, max_y = 0;
+    for (const double c : corners) {
+      min_x = std::min(min_x, extent_x(c));
+      min_y = std::min(min_y, extent_y(c));
+    }
+    const int samples = 16;
+    for (int k = 0; k <= samples; ++k) max_y = std::max(max_y, extent_y(t.lo + t.Width() * k / samples));
+    max_y = std::min(br, max_y + br * t.Width() / (2 * samples));
+    const double half = strip - min_x;
+    if (half < 0) continue;
+    slices.push_back({t, PolygonSet::Rectangle({-half - tolerance, min_y - tolerance}, {half + tolerance, max_y + tolerance})});
+  }
+  return SlicedRegion(std::move(slices));
+}
+
+CaptureRegion PushGraspCaptureRegionInner(const ObjectShape& shape, const HandGeometry& hand, double aperture,
+                                          double distance, const PushParameterRanges& ranges,
+                                          const CaptureOptions& options) {
+  return PushGraspCapture(shape, hand, aperture, ranges, options).Region(distance);
 }
 
 SlicedRegion DirectGraspRegionInner(const ObjectShape& shape, const HandGeometry& hand, double aperture,

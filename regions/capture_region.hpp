@@ -6,42 +6,27 @@
 /// Hand frame: origin at the palm centre, +y the pushing direction, x lateral (hand_profile.hpp).
 /// Regions hold poses (x, y, theta) of the object frame (footprint centre) in the hand frame.
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "regions/hand_profile.hpp"
+#include "regions/parameter_ranges.hpp"
 #include "regions/object_shape.hpp"
 #include "regions/sliced_region.hpp"
 
 namespace pushgrasp::regions {
 
-/// The admissible physical parameters: ranges, not values (MECHANICS.md section 1). A capture
-/// region is valid for every combination inside them.
-struct PushParameterRanges {
-  double mu_lo = 0.0;  ///< pusher-object Coulomb friction, lower end
-  double mu_hi = 1.0;  ///< upper end: dry contacts without adhesives stay below 1
-  double c_lo = 0;     ///< limit-surface constant m_max / f_max, lower end (m)
-  double c_hi = 0;     ///< upper end (m); at most the shape's bounding radius
-  /// Centres of friction (object frame) the region must hold for; boxes only (the disk closed
-  /// form assumes the COF at the centre).
-  std::vector<Vec2> cof_offsets = {Vec2::Zero()};
-
-  /// The documented defaults for a shape: mu in [0, 1]; c from half the uniform-pressure value
-  /// (weight concentrated towards the centre) to the bounding radius (all weight on the rim of a
-  /// can or at the corners of a box: no distribution has more); the COF at the centre.
-  static PushParameterRanges Defaults(const ObjectShape& shape);
-  /// Throws std::invalid_argument naming the field unless 0 <= mu_lo <= mu_hi (finite),
-  /// 0 < c_lo <= c_hi <= shape.BoundingRadius(), and every COF lies inside the footprint
-  /// (cylinders: only the centre).
-  void Validate(const ObjectShape& shape) const;
-};
+struct BoxCaptureOptions;
 
 struct CaptureOptions {
   /// Cylinders: the certified gap asked for (every captured pose is within it of the region).
   double tolerance = 1e-4;
   /// Orientation slices over [-pi, pi] for shapes that are not rotationally symmetric.
   int slices = 36;
+  /// Boxes: tracing resolution (box_capture.hpp); defaults when null.
+  std::shared_ptr<const BoxCaptureOptions> box;
 };
 
 /// An inner bound of the capture region C(a, d) with what it was built from.
@@ -49,52 +34,75 @@ struct CaptureRegion {
   SlicedRegion region;  ///< inner bound, hand frame
   double aperture = 0;
   double distance = 0;
-  /// Every captured pose lies within this distance (m) of `region` (cylinders: certified by
-  /// the closed form's error bounds).
+  /// Every captured pose lies within this distance (m) of `region`: certified by the closed
+  /// form's error bounds for cylinders; for boxes the tracing resolution (x resolution, y
+  /// tolerance and simulator margin), checked by the soundness and tightness tests.
   double tolerance = 0;
   std::string method;  ///< how it was computed, for reports
 };
-
-/// C(a, d) for `shape` pushed by `hand` at `aperture` over push distance `distance` (inner
-/// bound: every pose inside is captured for every parameter in `ranges`). Cylinders: exact
-/// closed form (DiskCapture) with mu_hi and c_hi. Throws std::invalid_argument for bad input
-/// (sizes, an aperture the hand cannot take or the object cannot pass, bad ranges).
-CaptureRegion PushGraspCaptureRegionInner(const ObjectShape& shape, const HandGeometry& hand, double aperture,
-                                          double distance, const PushParameterRanges& ranges,
-                                          const CaptureOptions& options = {});
 
 /// The smallest push distance d with U ⊆ C(a, d), for an uncertainty region U (outer bound)
 /// already expressed in the hand frame.
 struct MinimumPushDistance {
   bool possible = false;
-  /// A certified distance: U ⊆ PushGraspCaptureRegionInner(..., distance) holds exactly.
+  /// A certified distance: U ⊆ C(a, distance) holds exactly for the region this class builds.
   double distance = 0;
-  /// No distance below this captures all of U's vertices (max of the required travel over
-  /// them), so `distance - lower_bound` bounds how far `distance` is from the optimum.
+  /// No distance below this captures all of U's vertices (cylinders: the largest required
+  /// travel over them; boxes: the bisection's lower end), so `distance - lower_bound` bounds the
+  /// distance from the optimum.
   double lower_bound = 0;
   std::string reason;  ///< why it is impossible, if it is
 };
-MinimumPushDistance MinimumPushDistanceFor(const SlicedRegion& uncertainty_in_hand, const ObjectShape& shape,
-                                           const HandGeometry& hand, double aperture,
-                                           const PushParameterRanges& ranges, double max_distance,
-                                           const CaptureOptions& options = {});
 
-/// Outer bounds of the object's poses during a push-grasp of distance d that captures U
-/// (MECHANICS.md section 6): after travel s the object lies in C(a, d - s), grown by the
-/// region's tolerance to make the inner bound an outer one. steps + 1 samples s = k d / steps.
+/// An outer bound of the object's poses after push travel `travel` (MECHANICS.md section 6).
 struct UncertaintyAlongPush {
   double travel = 0;
   SlicedRegion region;  ///< outer bound, hand frame
 };
-std::vector<UncertaintyAlongPush> UncertaintyDuringPushOuter(const ObjectShape& shape, const HandGeometry& hand,
-                                                             double aperture, double distance,
-                                                             const PushParameterRanges& ranges, int steps,
-                                                             const CaptureOptions& options = {});
 
-/// nu[1]: where a captured object is in the hand at the end of the push (outer bound, hand
-/// frame): against the palm, between the fingers. `tolerance` thickens the contact line.
-SlicedRegion InHandRegionOuter(const ObjectShape& shape, const HandGeometry& hand, double aperture,
-                               double tolerance = 1e-4, const CaptureOptions& options = {});
+/// Capture regions of one object by one hand at one aperture, for any push distance. Cylinders
+/// use the closed form (DiskCapture, with mu_hi and c_hi); boxes trace T(x, theta) with the
+/// simulator (BoxCapture), once per slice and only for the slices asked for: traces are cached,
+/// so after the first query every push distance costs polygon operations only. Not thread-safe
+/// (the cache is filled lazily).
+class PushGraspCapture {
+ public:
+  /// Throws std::invalid_argument for bad input: sizes, an aperture the hand cannot take or the
+  /// object cannot pass, bad ranges or options.
+  PushGraspCapture(const ObjectShape& shape, const HandGeometry& hand, double aperture,
+                   const PushParameterRanges& ranges, const CaptureOptions& options = {});
+  ~PushGraspCapture();
+  PushGraspCapture(PushGraspCapture&&) noexcept;
+  PushGraspCapture& operator=(PushGraspCapture&&) noexcept;
+
+  /// C(a, d), inner bound, every slice.
+  CaptureRegion Region(double distance) const;
+  /// C(a, d) on the slices overlapping `theta` only (what a containment test of U needs).
+  CaptureRegion RegionOver(double distance, const ThetaInterval& theta) const;
+
+  /// The smallest d <= max_distance with U ⊆ C(a, d), certified by exact containment.
+  MinimumPushDistance MinimumDistance(const SlicedRegion& uncertainty_in_hand, double max_distance) const;
+
+  /// nu along a push of distance d: C(a, d - s) grown by its tolerance (outer up to it: exact
+  /// for cylinders), united with the in-hand region; steps + 1 samples s = k d / steps.
+  std::vector<UncertaintyAlongPush> UncertaintyDuringPush(double distance, int steps) const;
+
+  /// nu[1]: the object against the palm between the fingers (boxes: a face flush with the palm,
+  /// theta within `tolerance` of a multiple of pi/2), thickened by `tolerance`. Outer bound.
+  SlicedRegion InHandOuter(double tolerance = 1e-4) const;
+
+  /// Simulations run so far for box traces (0 for cylinders).
+  int Simulations() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// Convenience: PushGraspCapture(...).Region(distance).
+CaptureRegion PushGraspCaptureRegionInner(const ObjectShape& shape, const HandGeometry& hand, double aperture,
+                                          double distance, const PushParameterRanges& ranges,
+                                          const CaptureOptions& options = {});
 
 /// The direct-grasp region (no push; the pick-and-place baseline): poses from which closing the
 /// fingers captures the object without pushing it, i.e. the footprint (swept over each slice)

@@ -8,12 +8,15 @@ set(PUSHGRASP_RC_PARAMS "seed=20261212 max_success=100" CACHE STRING "rapidcheck
 
 # One executable per module and kind keeps link time down on two cores.
 function(pushgrasp_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(T "" "TEST_FILTER" "SOURCES;LIBS;ENV" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main pushgrasp_warnings)
-  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST
-    PROPERTIES ENVIRONMENT "RC_PARAMS=${PUSHGRASP_RC_PARAMS};PUSHGRASP_DATA_DIR=${PROJECT_SOURCE_DIR}/data")
+  if(NOT T_TEST_FILTER)
+    set(T_TEST_FILTER "*")
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST TEST_FILTER "${T_TEST_FILTER}"
+    PROPERTIES ENVIRONMENT "RC_PARAMS=${PUSHGRASP_RC_PARAMS};PUSHGRASP_DATA_DIR=${PROJECT_SOURCE_DIR}/data;${T_ENV}")
 endfunction()
 
 pushgrasp_test(geometry_unit_tests
@@ -27,8 +30,23 @@ pushgrasp_test(geometry_property_tests
 
 pushgrasp_test(regions_unit_tests
   SOURCES unit/regions/soundness_test.cpp unit/regions/sliced_region_test.cpp unit/regions/pushing_model_test.cpp
-          unit/regions/disk_capture_test.cpp
+          unit/regions/push_simulator_test.cpp
+          unit/regions/disk_capture_test.cpp unit/regions/capture_region_test.cpp
   LIBS pushgrasp::regions)
+
+# Capture regions against the forward simulator: tens of thousands of simulations, so in an
+# executable of their own that ctest runs beside the others. The sanitizer build looks for memory
+# errors, not statistics: it simulates fewer poses and leaves the area estimates (tightness,
+# pure arithmetic over many more simulations) to the Release run.
+if(PUSHGRASP_SANITIZE)
+  set(PUSHGRASP_SOUNDNESS_ENV "PUSHGRASP_SOUNDNESS_SAMPLES=1000")
+  set(PUSHGRASP_SOUNDNESS_FILTER TEST_FILTER "CaptureSoundnessTest.*")
+endif()
+pushgrasp_test(capture_soundness_tests
+  SOURCES unit/regions/capture_soundness_test.cpp
+  LIBS pushgrasp::regions
+  ENV ${PUSHGRASP_SOUNDNESS_ENV}
+  ${PUSHGRASP_SOUNDNESS_FILTER})
 
 pushgrasp_test(regions_property_tests
   SOURCES property/regions/sliced_region_properties.cpp property/regions/pushing_model_properties.cpp
@@ -38,7 +56,7 @@ pushgrasp_test(regions_property_tests
 # live in tests/data; the data dir is also compiled in for runs outside ctest.
 pushgrasp_test(planner_unit_tests
   SOURCES unit/planner/scene_test.cpp unit/planner/hand_file_test.cpp unit/planner/region_report_test.cpp
-          unit/apps/cli_test.cpp
+          unit/planner/simulation_file_test.cpp unit/apps/cli_test.cpp unit/apps/simulate_command_test.cpp
   LIBS pushgrasp::planner pushgrasp_cli nlohmann_json::nlohmann_json)
 target_compile_definitions(planner_unit_tests PRIVATE
   PUSHGRASP_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data"

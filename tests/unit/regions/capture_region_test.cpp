@@ -55,14 +55,14 @@ TEST(CaptureRegionTest, MinimumPushDistanceIsCertifiedAndNearItsLowerBound) {
   for (const double aperture : {0.10, 0.16, 0.24}) {
     for (const Vec2& centre : {Vec2(0, 0.20), Vec2(0.02, 0.15), Vec2(-0.03, 0.3)}) {
       const SlicedRegion u = DiskRegion(centre, 0.015);
-      const MinimumPushDistance m = MinimumPushDistanceFor(u, kCan, Hand(), aperture, ranges, 1.0, options);
+      const PushGraspCapture capture(kCan, Hand(), aperture, ranges, options);
+      const MinimumPushDistance m = capture.MinimumDistance(u, 1.0);
       ASSERT_TRUE(m.possible) << m.reason;
-      EXPECT_TRUE(PushGraspCaptureRegionInner(kCan, Hand(), aperture, m.distance, ranges, options).region.Contains(u));
+      EXPECT_TRUE(capture.Region(m.distance).region.Contains(u));
       EXPECT_GE(m.distance, m.lower_bound);
       EXPECT_LE(m.distance, m.lower_bound + 4 * options.tolerance) << "aperture " << aperture;
       // Nothing shorter than the lower bound captures U's farthest vertex.
-      EXPECT_FALSE(PushGraspCaptureRegionInner(kCan, Hand(), aperture, m.lower_bound - 1e-6, ranges, options)
-                       .region.Contains(u));
+      EXPECT_FALSE(capture.Region(m.lower_bound - 1e-6).region.Contains(u));
     }
   }
 }
@@ -73,7 +73,7 @@ TEST(CaptureRegionTest, MinimumPushDistanceReportsImpossiblePushes) {
   for (const auto& [u, why] : {std::pair{DiskRegion({0.08, 0.3}, 0.01), "head-on"},
                                std::pair{DiskRegion({0.0, 0.03}, 0.01), "penetrating"},
                                std::pair{DiskRegion({0.0, 2.0}, 0.01), "too far"}}) {
-    const MinimumPushDistance m = MinimumPushDistanceFor(u, kCan, Hand(), 0.16, ranges, 1.0);
+    const MinimumPushDistance m = PushGraspCapture(kCan, Hand(), 0.16, ranges).MinimumDistance(u, 1.0);
     EXPECT_FALSE(m.possible) << why;
     EXPECT_FALSE(m.reason.empty()) << why;
   }
@@ -82,12 +82,13 @@ TEST(CaptureRegionTest, MinimumPushDistanceReportsImpossiblePushes) {
 TEST(CaptureRegionTest, NuStartsAroundTheCaptureRegionAndEndsInTheHand) {
   const PushParameterRanges ranges = PushParameterRanges::Defaults(kCan);
   const double d = 0.15;
-  const auto nu = UncertaintyDuringPushOuter(kCan, Hand(), 0.16, d, ranges, 10);
+  const PushGraspCapture capture(kCan, Hand(), 0.16, ranges);
+  const auto nu = capture.UncertaintyDuringPush(d, 10);
   ASSERT_EQ(nu.size(), 11u);
   EXPECT_EQ(nu.front().travel, 0.0);
   EXPECT_EQ(nu.back().travel, d);
-  EXPECT_TRUE(nu.front().region.Contains(PushGraspCaptureRegionInner(kCan, Hand(), 0.16, d, ranges).region));
-  EXPECT_TRUE(InHandRegionOuter(kCan, Hand(), 0.16).Contains(nu.back().region));
+  EXPECT_TRUE(nu.front().region.Contains(capture.Region(d).region));
+  EXPECT_TRUE(capture.InHandOuter().Contains(nu.back().region));
   for (std::size_t k = 1; k < nu.size(); ++k) {
     EXPECT_TRUE(nu[k - 1].region.Contains(nu[k].region)) << "nu shrinks, step " << k;
   }

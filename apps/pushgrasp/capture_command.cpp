@@ -1,0 +1,264 @@
+#include "apps/pushgrasp/capture_command.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+
+#include "apps/pushgrasp/cli.hpp"
+#include "apps/pushgrasp/drawing.hpp"
+#include "planner/hand_file.hpp"
+#include "regions/capture_region.hpp"
+#include "regions/push_simulator.hpp"
+
+namespace pushgrasp::apps {
+
+namespace {
+
+using geometry::SvgStyle;
+using geometry::Vec2;
+using regions::ObjectShape;
+
+constexpr double kPictureWidthPx = 900.0;
+constexpr double kPictureMargin = 0.05;
+/// Drawn trajectories start this far below the region's top at their x.
+constexpr double kStartBelowTop = 1e-3;
+
+/// Everything RunCapture needs, validated: a bad value is a UsageError naming the option.
+struct CaptureSetup {
+  ObjectShape shape;
+  regions::HandGeometry hand;
+  regions::PushParameterRanges ranges;
+  regions::CaptureOptions options;
+};
+
+void RequireRange(const std::vector<double>& range, const std::string& option) {
+  if (range.size() != 2 || !std::isfinite(range[0]) || !std::isfinite(range[1]) || range[0] > range[1]) {
+    throw UsageError(option + " needs two finite numbers LO HI with LO <= HI");
+  }
+}
+
+CaptureSetup Setup(const CaptureArguments& args) {
+  const bool cylinder = args.cylinder_radius != 0, box = !args.box_size.empty();
+  if (cylinder == box) throw UsageError("give exactly one object: --cylinder RADIUS or --box SX SY");
+  auto positive = [](double v, const std::string& what) {
+    if (!(std::isfinite(v) && v > 0)) throw UsageError(what + " must be a finite number > 0, got " + General(v));
+  };
+  positive(args.height, "--height");
+  if (cylinder) positive(args.cylinder_radius, "--cylinder");
+  if (box) {
+    if (args.box_size.size() != 2) throw UsageError("--box needs two sizes SX SY");
+    positive(args.box_size[0], "--box SX");
+    positive(args.box_size[1], "--box SY");
+  }
+  positive(args.aperture, "--aperture");
+  if (!(std::isfinite(args.distance) && args.distance >= 0)) {
+    throw UsageError("--distance must be a finite number >= 0, got " + General(args.distance));
+  }
+  positive(args.tolerance, "--tolerance");
+  RequireRange(args.mu, "--mu");
+  if (!args.c.empty()) RequireRange(args.c, "--c");
+  CaptureSetup setup{cylinder ? ObjectShape::Cylinder(args.cylinder_radius, args.height)
+                              : ObjectShape::Box(args.box_size[0], args.box_size[1], args.height),
+                     planner::LoadHand(args.hand), {}, {}};
+  setup.ranges = regions::PushParameterRanges::Defaults(setup.shape);
+  setup.ranges.mu_lo = args.mu[0];
+  setup.ranges.mu_hi = args.mu[1];
+  if (!args.c.empty()) {
+    setup.ranges.c_lo = args.c[0];
+    setup.ranges.c_hi = args.c[1];
+  }
+  setup.options.tolerance = args.tolerance;
+  setup.options.slices = args.slices;
+  return setup;
+}
+
+/// The slice drawn: the only one for a cylinder, else the one containing args.theta.
+const regions::Slice* DrawnSlice(const regions::SlicedRegion& region, double theta) {
+  for (const regions::Slice& slice : region.slices()) {
+    if (slice.theta.Contains(geometry::WrapAngle(theta))) return &slice;
+  }
+  return nullptr;
+}
+
+struct Trajectory {
+  regions::SimulatedPose start;
+  regions::SimulationResult result;
+};
+
+/// A few starts spread across the drawn slice just below its top, simulated at the slowest
+/// sliding extreme (mu_hi, c_hi).
+std::vector<Trajectory> SimulateTrajectories(const CaptureSetup& setup, const CaptureArguments& args,
+                                             const regions::Slice& slice) {
+  std::vector<Trajectory> trajectories;
+  const geometry::Box2d box = slice.xy.Bounds();
+  const regions::PusherProfile profile = setup.hand.PushGraspProfile(args.aperture);
+  for (int k = 0; k < args.trajectories; ++k) {
+    const double x = box.min.x() + box.Size().x() * (k + 0.5) / args.trajectories;
+    const geometry::PolygonSet column =
+        slice.xy.Intersection(geometry::PolygonSet::Rectangle({x - 1e-6, box.min.y() - 1}, {x + 1e-6, box.max.y() + 1}));
+    if (column.IsEmpty()) continue;
+    const double theta = (slice.theta.lo + slice.theta.hi) / 2;
+    const regions::SimulatedPose start{0, x, std::max(column.Bounds().min.y(), column.Bounds().max.y() - kStartBelowTop),
+                                       setup.shape.IsRotationallySymmetric() ? 0.0 : theta};
+    regions::SimulationOptions options;
+    options.max_travel = args.distance + 0.02;
+    trajectories.push_back({start, regions::SimulatePush(setup.shape, start, profile,
+                                                         {setup.ranges.mu_hi, setup.ranges.c_hi}, options)});
+  }
+  return trajectories;
+}
+
+Json CaptureJson(const CaptureArguments& args, const CaptureSetup& setup, const regions::CaptureRegion& capture,
+                 const std::vector<Trajectory>& trajectories, double milliseconds, int simulations) {
+  const ObjectShape& shape = setup.shape;
+  const bool box = shape.kind() == ObjectShape::Kind::kBox;
+  Json slices = Json::array();
+  for (const regions::Slice& slice : capture.region.slices()) {
+    slices.push_back({{"theta", {slice.theta.lo, slice.theta.hi}}, {"area", slice.xy.Area()}, {"polygons", PolygonsJson(slice.xy)}});
+  }
+  Json cofs = Json::array();
+  for (const Vec2& cof : setup.ranges.cof_offsets) cofs.push_back({cof.x(), cof.y()});
+  Json drawn = Json::array();
+  for (const Trajectory& t : trajectories) {
+    drawn.push_back({{"start", {t.start.x, t.start.y, t.start.theta}},
+                     {"outcome", regions::ToString(t.result.outcome)},
+                     {"capture_travel", std::isfinite(t.result.capture_travel) ? Json(t.result.capture_travel) : Json(nullptr)}});
+  }
+  return {{"object", {{"type", box ? "box" : "cylinder"},
+                      {"size", box ? Json{shape.size_x(), shape.size_y()} : Json{shape.radius()}},
+                      {"description", shape.Describe()}}},
+          {"hand", {{"file", args.hand}, {"name", setup.hand.name}}},
+          {"frame", "hand: origin at the palm centre, +y the push direction, x lateral; poses of the object centre"},
+          {"aperture", capture.aperture},
+          {"distance", capture.distance},
+          {"parameters", {{"mu", {setup.ranges.mu_lo, setup.ranges.mu_hi}},
+                          {"c", {setup.ranges.c_lo, setup.ranges.c_hi}},
+                          {"cof_offsets", std::move(cofs)}}},
+          {"method", capture.method},
+          {"bound", "inner"},
+          {"tolerance", capture.tolerance},
+          {"measure", capture.region.Measure()},
+          {"compute_ms", milliseconds},
+          {"simulations", simulations},
+          {"slices", std::move(slices)},
+          {"trajectories", std::move(drawn)}};
+}
+
+geometry::SvgDocument DrawCapture(const CaptureArguments& args, const CaptureSetup& setup,
+                                  const regions::CaptureRegion& capture, const regions::Slice* slice,
+                                  const std::vector<Trajectory>& trajectories) {
+  geometry::SvgDocument svg(kPictureWidthPx, kPictureMargin);
+  const SvgStyle hand = Style("#d9d9d9", 1.0, "#6b6b6b", 1.0);
+  const SvgStyle region = Style("#2ca02c", 0.35, "#1b6e1b", 1.2);
+  const SvgStyle path = Style("none", 1.0, "#d62728", 1.4);
+  const SvgStyle start = Style("none", 1.0, "#1f77b4", 1.0, "4 3");
+  const SvgStyle end = Style("#1f77b4", 0.15, "#0d3d66", 1.2);
+  const SvgStyle arrow = Style("none", 1.0, "#555555", 1.4, "6 4");
+  const regions::PusherProfile profile = setup.hand.PushGraspProfile(args.aperture);
+  DrawProfile(profile, [](const Vec2& p) { return p; }, hand, svg);
+  if (slice) svg.AddPolygons(slice->xy.ToDoubles(), region);
+  for (const Trajectory& t : trajectories) {
+    geometry::Ring2d centres;
+    for (const regions::SimulatedPose& p : t.result.trajectory) centres.emplace_back(p.x, p.y);
+    svg.AddPolyline(centres, path, false);
+    DrawObject(setup.shape, t.start.x, t.start.y, t.start.theta, start, svg);
+    const regions::SimulatedPose& f = t.result.final_pose;
+    DrawObject(setup.shape, f.x, f.y, f.theta, end, svg);
+  }
+  // The push direction, below the palm: a dashed shaft and a head.
+  svg.AddPolyline({Vec2(0, -0.04), Vec2(0, -0.012)}, arrow, false);
+  svg.AddPolygons({{{Vec2(0, -0.006), Vec2(-0.003, -0.013), Vec2(0.003, -0.013)}, {}}}, Style("#555555", 1.0, "#555555", 1.0));
+  svg.AddText(Vec2(0.006, -0.03), "push direction (+y)", 11, "#555555");
+  svg.AddLegendEntry("hand at aperture " + General(args.aperture) + " m", hand);
+  svg.AddLegendEntry("capture region, inner bound" +
+                         (setup.shape.IsRotationallySymmetric() || !slice
+                              ? std::string()
+                              : " for theta in [" + Fixed(slice->theta.lo, 3) + ", " + Fixed(slice->theta.hi, 3) + "]") +
+                         " (tolerance " + General(capture.tolerance * 1e3) + " mm)",
+                     region);
+  svg.AddLegendEntry("simulated start at mu " + General(setup.ranges.mu_hi) + ", c " + General(setup.ranges.c_hi) + " m",
+                     start);
+  svg.AddLegendEntry("centre's path", path);
+  svg.AddLegendEntry("pose at capture", end);
+  ReserveLegendBand(5, kPictureWidthPx, kPictureMargin, svg);
+  svg.SetTitle("C(a = " + General(args.aperture) + " m, d = " + General(args.distance) + " m) of a " +
+               setup.shape.Describe() + ", mu in [" + General(setup.ranges.mu_lo) + ", " +
+               General(setup.ranges.mu_hi) + "]");
+  return svg;
+}
+
+}  // namespace
+
+CLI::App* RegisterCapture(CLI::App& app, CaptureArguments& args) {
+  CLI::App* capture = app.add_subcommand(
+      "capture", "Computes the push-grasp capture region C(a, d) of a cylinder or box; writes JSON and an SVG.");
+  capture->footer(
+      "C(a, d) is the set of object poses (hand frame: origin at the palm centre, +y the push direction) that a\n"
+      "push of distance d with the hand at aperture a funnels between the fingers, for every parameter in the\n"
+      "ranges (an inner bound). Cylinders: exact closed form, certified to --tolerance. Boxes: traced with the\n"
+      "simulator per theta slice (seconds). Example:\n"
+      "  pushgrasp capture --cylinder 0.033 --aperture 0.16 --distance 0.15 --svg out/capture.svg\n\n"
+      "Exit codes: 0 ok; 2 bad arguments or a bad hand file; 1 an internal error or an unwritable output.");
+  capture->add_option("--cylinder", args.cylinder_radius, "a cylinder of this radius (m)")->type_name("R");
+  capture->add_option("--box", args.box_size, "a box with these side lengths (m)")->expected(2)->type_name("SX SY");
+  capture->add_option("--height", args.height, "object height (m); does not change the region")->capture_default_str();
+  capture->add_option("--hand", args.hand, "hand description file (YAML)")->capture_default_str()->type_name("PATH");
+  capture->add_option("--aperture", args.aperture, "hand aperture a (m): distance between the finger axes")->required();
+  capture->add_option("--distance", args.distance, "push distance d (m)")->required();
+  capture->add_option("--mu", args.mu, "pusher-object friction range")->expected(2)->type_name("LO HI")->capture_default_str();
+  capture->add_option("--c", args.c, "limit-surface constant range (m); default: the shape's")->expected(2)->type_name("LO HI");
+  capture->add_option("--tolerance", args.tolerance, "cylinders: certified gap (m)")->capture_default_str();
+  capture->add_option("--slices", args.slices, "boxes: theta slices over [-pi, pi]")->capture_default_str();
+  capture->add_option("--theta", args.theta, "boxes: the orientation whose slice is drawn (rad)")->capture_default_str();
+  capture->add_option("--trajectories", args.trajectories, "simulated starts drawn")->capture_default_str();
+  capture->add_option("--json", args.json, "where to write the region and its parameters")->capture_default_str()->type_name("PATH");
+  capture->add_option("--svg", args.svg, "where to write the picture")->capture_default_str()->type_name("PATH");
+  return capture;
+}
+
+int RunCapture(const CaptureArguments& args, std::ostream& out) {
+  CheckOutputPaths({{"--json", args.json}, {"--svg", args.svg}});
+  if (args.slices < 1 || args.slices > 720) throw UsageError("--slices must be in [1, 720]");
+  if (args.trajectories < 0 || args.trajectories > 50) throw UsageError("--trajectories must be in [0, 50]");
+  std::optional<CaptureSetup> setup;
+  std::optional<regions::PushGraspCapture> capture;
+  try {
+    setup = Setup(args);
+    capture.emplace(setup->shape, setup->hand, args.aperture, setup->ranges, setup->options);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  const regions::CaptureRegion region = capture->Region(args.distance);
+  const double milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  const regions::Slice* slice = DrawnSlice(region.region, args.theta);
+  const std::vector<Trajectory> trajectories = slice ? SimulateTrajectories(*setup, args, *slice) : std::vector<Trajectory>{};
+  const geometry::SvgDocument svg = DrawCapture(args, *setup, region, slice, trajectories);
+  const std::vector<OutputFile> files = {
+      {args.json, JsonFileText(CaptureJson(args, *setup, region, trajectories, milliseconds, capture->Simulations()))},
+      {args.svg, svg.ToString()}};
+  WriteFilesAtomically(files);
+  int captured = 0;
+  for (const Trajectory& t : trajectories) captured += t.result.outcome == regions::PushOutcome::kCaptured;
+  out << "capture region of " << setup->shape.Describe() << " by '" << setup->hand.name << "' at aperture "
+      << General(args.aperture) << " m, push " << General(args.distance) << " m\n"
+      << "  method: " << region.method << "\n"
+      << "  " << Count(static_cast<int>(region.region.slices().size()), "slice") << ", measure "
+      << General(region.region.Measure()) << " m^2 rad, tolerance " << General(region.tolerance * 1e3) << " mm, "
+      << Fixed(milliseconds, 1) << " ms\n"
+      << "  drawn trajectories captured: " << captured << " of " << trajectories.size() << "\n";
+  PrintWritten(files, out);
+  return kExitOk;
+}
+
+Command AddCaptureCommand(CLI::App& app) {
+  auto args = std::make_shared<CaptureArguments>();
+  CLI::App* subcommand = RegisterCapture(app, *args);
+  return {subcommand, [args](std::ostream& out, std::ostream&) { return RunCapture(*args, out); }};
+}
+
+}  // namespace pushgrasp::apps

@@ -1,0 +1,97 @@
+#pragma once
+/// Internal to apps/ (includes nlohmann json, which pushgrasp_cli links PRIVATE): what the
+/// `pushgrasp` subcommands share. The command interface RunPushgrasp dispatches on, the errors
+/// it maps to exit codes, number formatting for summaries, JSON of polygons and regions, and
+/// writing a command's output files all-or-nothing.
+
+#include <nlohmann/json.hpp>
+
+#include <functional>
+#include <ostream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "geometry/planar.hpp"
+#include "geometry/polygon_set.hpp"
+#include "regions/sliced_region.hpp"
+
+namespace CLI {
+class App;
+}
+
+namespace pushgrasp::apps {
+
+/// Key order as inserted, so that files read top-down in the order the code writes them.
+using Json = nlohmann::ordered_json;
+
+/// A subcommand registered on the app: `subcommand` is the CLI11 subcommand (owned by the app),
+/// `run` runs it once the app has parsed (its arguments live in the closure). `run` returns
+/// kExitOk, or throws: geometry::InputError (bad input file, exit 2), UsageError (bad
+/// arguments, exit 2), OutputError (exit 1); anything else is an internal error (exit 1).
+struct Command {
+  CLI::App* subcommand = nullptr;
+  std::function<int(std::ostream& out, std::ostream& err)> run;
+};
+
+/// A command-line problem found after parsing (e.g. two outputs naming the same file); printed
+/// as `pushgrasp: error: <what>`, exit code 2.
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// A file that could not be written: the user's environment, not a bug, so it gets a plain
+/// message rather than "internal error" (exit code 1).
+class OutputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// `value` with `digits` digits after the point ("0.250").
+std::string Fixed(double value, int digits);
+
+/// `value` with 4 significant digits ("0.0123", "1.235e+05").
+std::string General(double value);
+
+/// "1 slice", "3 slices".
+std::string Count(int n, const std::string& noun);
+
+/// [[x, y], ...].
+Json RingJson(const geometry::Ring2d& ring);
+
+/// [{"outer": ring, "holes": [ring, ...]}, ...], the set's polygons in double precision.
+Json PolygonsJson(const geometry::PolygonSet& set);
+
+/// {"bound": bound, "slices": [{"theta": [lo, hi], "polygons": ...}, ...]}.
+Json SlicedJson(const regions::SlicedRegion& region, const char* bound);
+
+/// `json` as the text of an output file: indented by one space, with a final newline. Invalid
+/// UTF-8 (a file name need not be valid) is replaced, not thrown on.
+std::string JsonFileText(const Json& json);
+
+/// An output a command was asked for: the option naming it (for messages) and its path.
+struct OutputPath {
+  std::string option;  ///< e.g. "--svg"
+  std::string path;
+};
+
+/// Throws UsageError unless every path is non-empty ("--svg and --json need a file name") and
+/// no two name the same file ("--svg and --json name the same file 'p'"). Call before any work.
+void CheckOutputPaths(const std::vector<OutputPath>& outputs);
+
+/// One output file and its full contents.
+struct OutputFile {
+  std::string path;
+  std::string contents;
+};
+
+/// Writes every file or none: all temporaries (PATH.tmp) first, then the renames (which do not
+/// fail on one file system short of a vanished directory). Creates missing parent directories.
+/// Throws OutputError naming the path on failure, leaving no temporary behind.
+void WriteFilesAtomically(const std::vector<OutputFile>& files);
+
+/// Prints "wrote PATH" for each file.
+void PrintWritten(const std::vector<OutputFile>& files, std::ostream& out);
+
+}  // namespace pushgrasp::apps

@@ -1,0 +1,543 @@
+#include "planner/simulation_file.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <stdexcept>
+#include <utility>
+#include <vector>
+
+#include "planner/hand_file.hpp"
+#include "planner/yaml_reader.hpp"
+
+namespace pushgrasp::planner {
+
+using geometry::Diagnostic;
+using geometry::InputError;
+using geometry::Vec2;
+using regions::ObjectShape;
+using regions::PressureModel;
+
+Pose2WP Simulation::X_WP() const {
+  return {start.x(), start.y(), geometry::WrapAngle(std::atan2(direction.y(), direction.x()) - M_PI / 2)};
+}
+
+std::string ToString(PressureModel model) {
+  switch (model) {
+    case PressureModel::kUniform: return "uniform";
+    case PressureModel::kRim: return "rim";
+    case PressureModel::kPoint: return "point";
+  }
+  throw std::logic_error("ToString: unknown PressureModel " + std::to_string(static_cast<int>(model)));
+}
+
+namespace {
+
+using yaml::CountOfNumbers;
+using yaml::Describe;
+using yaml::Element;
+using yaml::Field;
+using yaml::FormatNumber;
+using yaml::JoinNames;
+using yaml::MapFields;
+using yaml::MarkOf;
+using yaml::Quoted;
+using yaml::Reader;
+
+// Geometry of the start-pose check -----------------------------------------------------------
+
+double Cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+double PointSegmentDistance(const Vec2& p, const Vec2& a, const Vec2& b) {
+  const Vec2 ab = b - a;
+  const double length2 = ab.squaredNorm();
+  const double t = length2 > 0 ? std::clamp((p - a).dot(ab) / length2, 0.0, 1.0) : 0.0;
+  return (p - (a + t * ab)).norm();
+}
+
+/// Euclidean distance between the segments [a, b] and [c, d] (0 when they cross or touch).
+double SegmentDistance(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
+  const double d1 = Cross(b - a, c - a), d2 = Cross(b - a, d - a);
+  const double d3 = Cross(d - c, a - c), d4 = Cross(d - c, b - c);
+  if (((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0))) return 0;
+  return std::min({PointSegmentDistance(a, c, d), PointSegmentDistance(b, c, d), PointSegmentDistance(c, a, b),
+                   PointSegmentDistance(d, a, b)});
+}
+
+/// Signed distance between a convex counter-clockwise polygon (one vertex: a point) and the
+/// segment [a, b]: the gap when they are apart, minus the penetration depth when they overlap.
+/// The depth is the least separating translation, which for convex sets lies along an edge
+/// normal of one of them.
+double SignedDistance(const std::vector<Vec2>& polygon, const Vec2& a, const Vec2& b) {
+  const std::size_t n = polygon.size();
+  if (n < 3) return PointSegmentDistance(polygon.front(), a, b);
+  std::vector<Vec2> axes;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 edge = polygon[(i + 1) % n] - polygon[i];
+    axes.emplace_back(Vec2(edge.y(), -edge.x()).normalized());
+  }
+  if ((b - a).norm() > 0) axes.emplace_back(Vec2(-(b - a).y(), (b - a).x()).normalized());
+  double separation = -std::numeric_limits<double>::infinity();
+  for (const Vec2& u : axes) {
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (const Vec2& p : polygon) {
+      lo = std::min(lo, p.dot(u));
+      hi = std::max(hi, p.dot(u));
+    }
+    const double s_lo = std::min(a.dot(u), b.dot(u)), s_hi = std::max(a.dot(u), b.dot(u));
+    separation = std::max({separation, s_lo - hi, lo - s_hi});
+  }
+  if (separation <= 0) return separation;
+  double distance = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < n; ++i) {
+    distance = std::min(distance, SegmentDistance(polygon[i], polygon[(i + 1) % n], a, b));
+  }
+  return distance;
+}
+
+std::string PartName(const regions::RoundedSegment& part) {
+  switch (part.part) {
+    case regions::RoundedSegment::Part::kPalm: return "palm";
+    case regions::RoundedSegment::Part::kFinger: return part.a.x() < 0 ? "left finger" : "right finger";
+    case regions::RoundedSegment::Part::kWrist: return "wrist";
+    case regions::RoundedSegment::Part::kPusher: return "disk";
+  }
+  return "part";
+}
+
+// Fields -------------------------------------------------------------------------------------
+
+/// A finite number > 0.
+std::optional<double> ReadPositive(Reader& reader, const Field& field) {
+  const std::optional<double> value = reader.ReadNumber(field);
+  if (value && !(*value > 0)) {
+    reader.Error(field, "must be > 0, got " + FormatNumber(*value));
+    return std::nullopt;
+  }
+  return value;
+}
+
+/// A point or vector [x, y].
+std::optional<Vec2> ReadPoint(Reader& reader, const Field& field) {
+  const std::optional<std::vector<double>> xy = reader.ReadNumbers(field);
+  if (!xy) return std::nullopt;
+  if (xy->size() != 2) {
+    reader.Error(field, "expected [x, y], got " + CountOfNumbers(xy->size()));
+    return std::nullopt;
+  }
+  return Vec2((*xy)[0], (*xy)[1]);
+}
+
+struct ObjectEntry {
+  Field pose_field;  // where a bad start pose is reported
+  std::optional<ObjectShape> shape;
+  std::optional<geometry::Pose2WO> pose;
+};
+
+/// type and dimensions, as in scene files (MoveIt's SolidPrimitive order).
+std::optional<ObjectShape> ParseShape(Reader& reader, const MapFields& fields) {
+  const std::optional<Field> type = fields.Required("type");
+  std::optional<ObjectShape::Kind> kind;
+  if (type && type->value.IsScalar() && type->value.Scalar() == "box") {
+    kind = ObjectShape::Kind::kBox;
+  } else if (type && type->value.IsScalar() && type->value.Scalar() == "cylinder") {
+    kind = ObjectShape::Kind::kCylinder;
+  } else if (type && type->value.IsScalar()) {
+    reader.Error(*type, "unknown type " + Quoted(type->value.Scalar()) + " (allowed: box, cylinder)");
+  } else if (type) {
+    reader.Error(*type, "expected a type (box or cylinder), got " + Describe(type->value));
+  }
+  const std::optional<Field> dimensions = fields.Required("dimensions");
+  if (!dimensions) return std::nullopt;
+  const std::optional<std::vector<double>> sizes = reader.ReadNumbers(*dimensions);
+  if (!sizes || !kind) return std::nullopt;
+  const bool box = *kind == ObjectShape::Kind::kBox;
+  const std::vector<std::string> names =
+      box ? std::vector<std::string>{"x", "y", "z"} : std::vector<std::string>{"height", "radius"};
+  if (sizes->size() != names.size()) {
+    reader.Error(*dimensions, std::string(box ? "a box" : "a cylinder") + " needs " + std::to_string(names.size()) +
+                                  " dimensions [" + JoinNames(names) + "], got " + std::to_string(sizes->size()));
+    return std::nullopt;
+  }
+  bool ok = true;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (!((*sizes)[i] > 0)) {
+      reader.Error(Element(*dimensions, i, dimensions->value[i]),
+                   names[i] + " must be > 0, got " + FormatNumber((*sizes)[i]));
+      ok = false;
+    }
+  }
+  if (!ok) return std::nullopt;
+  if (box) return ObjectShape::Box((*sizes)[0], (*sizes)[1], (*sizes)[2]);
+  return ObjectShape::Cylinder((*sizes)[1], (*sizes)[0]);
+}
+
+std::optional<geometry::Pose2WO> ParsePose(Reader& reader, const Field& field) {
+  if (!reader.ExpectMap(field)) return std::nullopt;
+  const MapFields fields(reader, field, {"position", "yaw"});
+  std::optional<Vec2> position;
+  if (const std::optional<Field> position_field = fields.Required("position")) {
+    position = ReadPoint(reader, *position_field);
+  }
+  std::optional<double> yaw = 0.0;
+  if (const std::optional<Field> yaw_field = fields.Optional("yaw")) yaw = reader.ReadNumber(*yaw_field);
+  if (!position || !yaw) return std::nullopt;
+  return geometry::Pose2WO{position->x(), position->y(), geometry::WrapAngle(*yaw)};
+}
+
+std::optional<ObjectEntry> ParseObject(Reader& reader, const Field& field) {
+  if (!reader.ExpectMap(field)) return std::nullopt;
+  const MapFields fields(reader, field, {"type", "dimensions", "pose"});
+  ObjectEntry entry{field, ParseShape(reader, fields), std::nullopt};
+  if (const std::optional<Field> pose = fields.Required("pose")) {
+    entry.pose_field = *pose;
+    entry.pose = ParsePose(reader, *pose);
+  }
+  return entry;
+}
+
+struct PusherEntry {
+  Simulation::PusherKind kind = Simulation::PusherKind::kCircle;
+  double radius = 0;
+  std::string hand_file;
+  std::optional<regions::HandGeometry> hand;
+  double aperture = 0;
+  regions::PusherProfile profile;
+};
+
+/// The aperture's limits: the hand's (PushGraspProfile, operand for operand) and the object's
+/// fit between the fingers' inner sides.
+bool CheckAperture(Reader& reader, const Field& field, double aperture, const regions::HandGeometry& hand,
+                   const std::optional<ObjectShape>& shape) {
+  const double r = hand.finger_radius;
+  if (!(aperture > 2 * r && aperture / 2 + r <= hand.palm_width / 2)) {
+    reader.Error(field, "hand " + Quoted(hand.name) + " cannot take this aperture: it must be in (2 finger_radius, " +
+                            "palm_width - 2 finger_radius] = (" + FormatNumber(2 * r) + ", " +
+                            FormatNumber(hand.palm_width - 2 * r) + "], got " + FormatNumber(aperture));
+    return false;
+  }
+  if (!shape) return true;
+  const double gap = aperture - 2 * r;  // between the fingers' inner sides
+  if (shape->kind() == ObjectShape::Kind::kCylinder && !(shape->radius() < gap / 2)) {
+    reader.Error(field, "the cylinder (radius " + FormatNumber(shape->radius()) +
+                            ") does not fit between the fingers: needs radius < aperture/2 - finger_radius = " +
+                            FormatNumber(gap / 2) + ", got aperture " + FormatNumber(aperture));
+    return false;
+  }
+  const double side = std::min(shape->size_x(), shape->size_y());
+  if (shape->kind() == ObjectShape::Kind::kBox && !(side < gap)) {
+    reader.Error(field, "the box's smaller side (" + FormatNumber(side) +
+                            ") does not fit between the fingers: needs side < aperture - 2 finger_radius = " +
+                            FormatNumber(gap) + ", got aperture " + FormatNumber(aperture));
+    return false;
+  }
+  return true;
+}
+
+/// {type: circle, radius} or {type: hand, hand, aperture}. A hand file that does not load adds
+/// a diagnostic at `hand` and its own diagnostics to `hand_diagnostics`.
+std::optional<PusherEntry> ParsePusher(Reader& reader, const Field& field, const std::filesystem::path& directory,
+                                       const std::optional<ObjectShape>& shape,
+                                       std::vector<Diagnostic>& hand_diagnostics) {
+  if (!reader.ExpectMap(field)) return std::nullopt;
+  const MapFields fields(reader, field, {"type", "radius", "hand", "aperture"});
+  const std::optional<Field> type = fields.Required("type");
+  if (!type) return std::nullopt;
+  PusherEntry entry;
+  std::vector<std::string> own, others;
+  if (type->value.IsScalar() && type->value.Scalar() == "circle") {
+    entry.kind = Simulation::PusherKind::kCircle;
+    own = {"radius"};
+    others = {"hand", "aperture"};
+  } else if (type->value.IsScalar() && type->value.Scalar() == "hand") {
+    entry.kind = Simulation::PusherKind::kHand;
+    own = {"hand", "aperture"};
+    others = {"radius"};
+  } else {
+    reader.Error(*type, (type->value.IsScalar() ? "unknown pusher type " + Quoted(type->value.Scalar())
+                                                : "expected a pusher type, got " + Describe(type->value)) +
+                            " (allowed: circle, hand)");
+    return std::nullopt;
+  }
+  bool ok = true;
+  for (const std::string& key : others) {
+    if (const std::optional<Field> stray = fields.Optional(key)) {
+      reader.Error(stray->key.Mark(), field.path + ": a " + type->value.Scalar() + " pusher has no '" + key +
+                                       "' (its fields: type, " + JoinNames(own) + ")");
+      ok = false;
+    }
+  }
+  if (entry.kind == Simulation::PusherKind::kCircle) {
+    const std::optional<Field> radius_field = fields.Required("radius");
+    const std::optional<double> radius = radius_field ? ReadPositive(reader, *radius_field) : std::nullopt;
+    if (!radius || !ok) return std::nullopt;
+    entry.radius = *radius;
+    entry.profile = regions::PusherProfile::Circle(*radius);
+    return entry;
+  }
+
+  const std::optional<Field> hand_field = fields.Required("hand");
+  if (hand_field) {
+    if (const std::optional<std::string> name = reader.ReadName(*hand_field)) {
+      const std::filesystem::path path(*name);
+      entry.hand_file = (path.is_absolute() ? path : (directory / path)).lexically_normal().string();
+      try {
+        entry.hand = LoadHand(entry.hand_file);
+      } catch (const InputError& e) {
+        reader.Error(*hand_field, "cannot load the hand file '" + yaml::Printable(entry.hand_file) + "'" +
+                                            " (its diagnostics follow this file's)");
+        hand_diagnostics.insert(hand_diagnostics.end(), e.diagnostics().begin(), e.diagnostics().end());
+      }
+    }
+  }
+  const std::optional<Field> aperture_field = fields.Required("aperture");
+  const std::optional<double> aperture = aperture_field ? ReadPositive(reader, *aperture_field) : std::nullopt;
+  if (!aperture || !entry.hand || !ok) return std::nullopt;
+  if (!CheckAperture(reader, *aperture_field, *aperture, *entry.hand, shape)) return std::nullopt;
+  entry.aperture = *aperture;
+  entry.profile = entry.hand->PushGraspProfile(*aperture);
+  return entry;
+}
+
+struct MotionEntry {
+  Field distance_field;
+  Vec2 start;
+  Vec2 direction;
+  double distance = 0;
+};
+
+/// A yaw (rad) or a non-zero vector [dx, dy]; returns the unit direction.
+std::optional<Vec2> ParseDirection(Reader& reader, const Field& field) {
+  double number = 0;
+  if (field.value.IsScalar() && field.value.Tag() != "!" && YAML::convert<double>::decode(field.value, number)) {
+    const std::optional<double> yaw = reader.ReadNumber(field);
+    if (!yaw) return std::nullopt;
+    return Vec2(std::cos(*yaw), std::sin(*yaw));
+  }
+  if (!field.value.IsSequence()) {
+    reader.Error(field, "expected a yaw (rad) or a vector [dx, dy], got " + Describe(field.value));
+    return std::nullopt;
+  }
+  const std::optional<Vec2> vector = ReadPoint(reader, field);
+  if (!vector) return std::nullopt;
+  const double norm = vector->norm();
+  if (!(norm > 0) || !std::isfinite(norm)) {
+    reader.Error(field, "the direction vector must be non-zero (and finite), got [" + FormatNumber(vector->x()) + ", " +
+                            FormatNumber(vector->y()) + "]");
+    return std::nullopt;
+  }
+  return Vec2(*vector / norm);
+}
+
+std::optional<MotionEntry> ParseMotion(Reader& reader, const Field& field) {
+  if (!reader.ExpectMap(field)) return std::nullopt;
+  const MapFields fields(reader, field, {"start", "direction", "distance"});
+  const std::optional<Field> start_field = fields.Required("start");
+  const std::optional<Vec2> start = start_field ? ReadPoint(reader, *start_field) : std::nullopt;
+  const std::optional<Field> direction_field = fields.Required("direction");
+  const std::optional<Vec2> direction = direction_field ? ParseDirection(reader, *direction_field) : std::nullopt;
+  const std::optional<Field> distance_field = fields.Required("distance");
+  const std::optional<double> distance = distance_field ? ReadPositive(reader, *distance_field) : std::nullopt;
+  if (!start || !direction || !distance) return std::nullopt;
+  return MotionEntry{*distance_field, *start, *direction, *distance};
+}
+
+struct PhysicsEntry {
+  double mu = 0;
+  std::optional<PressureModel> pressure;
+  double c = 0;
+  Vec2 cof_offset = Vec2::Zero();
+};
+
+std::optional<PhysicsEntry> ParsePhysics(Reader& reader, const Field& field, const std::optional<ObjectShape>& shape) {
+  if (!reader.ExpectMap(field)) return std::nullopt;
+  const MapFields fields(reader, field, {"mu", "pressure", "c", "cof_offset"});
+  PhysicsEntry entry;
+  bool ok = true;
+  if (const std::optional<Field> mu_field = fields.Required("mu")) {
+    const std::optional<double> mu = reader.ReadNumber(*mu_field);
+    if (mu && !(*mu >= 0)) reader.Error(*mu_field, "must be >= 0, got " + FormatNumber(*mu));
+    ok = ok && mu && *mu >= 0;
+    if (mu) entry.mu = *mu;
+  } else {
+    ok = false;
+  }
+
+  const std::optional<Field> pressure_field = fields.Optional("pressure");
+  const std::optional<Field> c_field = fields.Optional("c");
+  if (pressure_field && c_field) {
+    reader.Error(c_field->key.Mark(), field.path + ": give either 'pressure' or 'c', not both");
+    ok = false;
+  } else if (!pressure_field && !c_field) {
+    reader.Error(field, "missing field 'pressure' (uniform, rim or point) or 'c' (metres)");
+    ok = false;
+  } else if (pressure_field) {
+    const YAML::Node& value = pressure_field->value;
+    const std::string name = value.IsScalar() ? value.Scalar() : "";
+    if (name == "uniform") {
+      entry.pressure = PressureModel::kUniform;
+    } else if (name == "rim") {
+      entry.pressure = PressureModel::kRim;
+    } else if (name == "point") {
+      entry.pressure = PressureModel::kPoint;
+    } else {
+      reader.Error(*pressure_field, (value.IsScalar() ? "unknown pressure model " + Quoted(name)
+                                                      : "expected a pressure model, got " + Describe(value)) +
+                                        " (allowed: uniform, rim, point)");
+      ok = false;
+    }
+  } else {
+    const std::optional<double> c = ReadPositive(reader, *c_field);
+    ok = ok && c.has_value();
+    if (c) entry.c = *c;
+  }
+
+  if (const std::optional<Field> cof_field = fields.Optional("cof_offset")) {
+    const std::optional<Vec2> cof = ReadPoint(reader, *cof_field);
+    if (cof && shape && !regions::RoundedPolygon::Footprint(*shape).Contains(*cof)) {
+      reader.Error(*cof_field, "the centre of friction must lie in the footprint (" + shape->Describe() + "), got [" +
+                                   FormatNumber(cof->x()) + ", " + FormatNumber(cof->y()) + "]");
+      ok = false;
+    }
+    ok = ok && cof.has_value();
+    if (cof) entry.cof_offset = *cof;
+  }
+  if (!ok || !shape) return std::nullopt;
+  if (entry.pressure == PressureModel::kPoint) {
+    entry.c = kPointPressureCFraction * shape->BoundingRadius();
+  } else if (entry.pressure) {
+    entry.c = regions::LimitSurfaceC(*shape, *entry.pressure);
+  }
+  return entry;
+}
+
+struct OptionsEntry {
+  std::optional<Field> step_field;
+  regions::SimulationOptions options;
+  bool ok = true;
+};
+
+OptionsEntry ParseOptions(Reader& reader, const std::optional<Field>& field) {
+  OptionsEntry entry;
+  if (!field) return entry;
+  if (!reader.ExpectMap(*field)) {
+    entry.ok = false;
+    return entry;
+  }
+  const MapFields fields(reader, *field, {"step", "contact_tolerance"});
+  entry.step_field = fields.Optional("step");
+  if (entry.step_field) {
+    const std::optional<double> step = ReadPositive(reader, *entry.step_field);
+    entry.ok = entry.ok && step.has_value();
+    if (step) entry.options.step = *step;
+  }
+  if (const std::optional<Field> tolerance_field = fields.Optional("contact_tolerance")) {
+    const std::optional<double> tolerance = ReadPositive(reader, *tolerance_field);
+    entry.ok = entry.ok && tolerance.has_value();
+    if (tolerance) entry.options.contact_tolerance = *tolerance;
+  }
+  return entry;
+}
+
+/// Reports a start pose where the object's footprint penetrates a pusher part by more than the
+/// contact tolerance (the simulator's own limit).
+void CheckStartClear(Reader& reader, const Simulation& simulation, const Field& pose_field) {
+  const regions::RoundedPolygon footprint = regions::RoundedPolygon::Footprint(simulation.shape);
+  const Pose2PO X_PO = simulation.X_PO();
+  std::vector<Vec2> core;
+  for (const Vec2& v_O : footprint.vertices) core.push_back(X_PO * v_O);
+  for (const regions::RoundedSegment& part : simulation.pusher.parts) {
+    const double gap = SignedDistance(core, part.a, part.b) - footprint.radius - part.radius;
+    if (gap < -simulation.options.contact_tolerance) {
+      reader.Error(pose_field, "at the start the object penetrates the pusher's " + PartName(part) + " by " +
+                                   FormatNumber(-gap) + " m (object at (" + FormatNumber(X_PO.x) + ", " +
+                                   FormatNumber(X_PO.y) + ", " + FormatNumber(X_PO.theta) +
+                                   ") in the pusher frame); move it or the motion's start");
+      return;
+    }
+  }
+}
+
+}  // namespace
+
+Simulation ParseSimulation(const std::string& text, const std::string& file_name) {
+  const YAML::Node root = yaml::ParseDocument(text, file_name, "simulation file");
+
+  Reader reader(file_name);
+  const Field top{"", YAML::Node(), root};
+  if (!root.IsMap()) {
+    reader.Error(top, "expected a map of simulation fields (object, pusher, motion, physics, options), got " +
+                          Describe(root));
+    throw InputError(reader.TakeDiagnostics());
+  }
+  const MapFields fields(reader, top, {"object", "pusher", "motion", "physics", "options"});
+  const std::optional<Field> object_field = fields.Required("object");
+  const std::optional<ObjectEntry> object = object_field ? ParseObject(reader, *object_field) : std::nullopt;
+  const std::optional<ObjectShape> shape = object ? object->shape : std::nullopt;
+
+  std::vector<Diagnostic> hand_diagnostics;
+  const std::optional<Field> pusher_field = fields.Required("pusher");
+  const std::optional<PusherEntry> pusher =
+      pusher_field ? ParsePusher(reader, *pusher_field, std::filesystem::path(file_name).parent_path(), shape,
+                                 hand_diagnostics)
+                   : std::nullopt;
+  const std::optional<Field> motion_field = fields.Required("motion");
+  const std::optional<MotionEntry> motion = motion_field ? ParseMotion(reader, *motion_field) : std::nullopt;
+  const std::optional<Field> physics_field = fields.Required("physics");
+  const std::optional<PhysicsEntry> physics =
+      physics_field ? ParsePhysics(reader, *physics_field, shape) : std::nullopt;
+  const OptionsEntry options = ParseOptions(reader, fields.Optional("options"));
+
+  if (motion && options.ok && !(motion->distance / options.options.step <= kMaxSimulationSteps)) {
+    const Field& at = options.step_field ? *options.step_field : motion->distance_field;
+    reader.Error(at, "distance / step = " + FormatNumber(motion->distance / options.options.step) +
+                         " steps, more than the limit of " + FormatNumber(kMaxSimulationSteps) +
+                         " (raise step or shorten the motion)");
+  }
+
+  std::optional<Simulation> simulation;
+  if (shape && object->pose && pusher && motion && physics && options.ok) {
+    simulation = Simulation{.file = file_name, .shape = *shape, .X_WO = *object->pose};
+    simulation->pusher_kind = pusher->kind;
+    simulation->pusher_radius = pusher->radius;
+    simulation->hand_file = pusher->hand_file;
+    simulation->hand = pusher->hand;
+    simulation->aperture = pusher->aperture;
+    simulation->pusher = pusher->profile;
+    simulation->start = motion->start;
+    simulation->direction = motion->direction;
+    simulation->distance = motion->distance;
+    simulation->mu = physics->mu;
+    simulation->pressure = physics->pressure;
+    simulation->c = physics->c;
+    simulation->cof_offset = physics->cof_offset;
+    simulation->options = options.options;
+    simulation->options.max_travel = motion->distance;
+    CheckStartClear(reader, *simulation, object->pose_field);
+  }
+
+  std::vector<Diagnostic> diagnostics = reader.TakeDiagnostics();
+  diagnostics.insert(diagnostics.end(), hand_diagnostics.begin(), hand_diagnostics.end());
+  if (!diagnostics.empty()) throw InputError(std::move(diagnostics));
+  // Every parser above reports before giving up on a value, so nothing can be missing here.
+  if (!simulation) throw std::logic_error("ParseSimulation: '" + file_name + "' lost a value without a diagnostic");
+  // The checks above are meant to cover the simulator's; if they ever miss one, that is a bug here.
+  try {
+    regions::RoundedPolygon::Footprint(simulation->shape).Validate();
+    simulation->Parameters().Validate();
+    simulation->options.Validate();
+  } catch (const std::invalid_argument& e) {
+    throw std::logic_error("ParseSimulation: '" + file_name + "' passed every check but the simulator says: " +
+                           e.what());
+  }
+  return *simulation;
+}
+
+Simulation LoadSimulation(const std::string& path) {
+  return ParseSimulation(yaml::ReadInputFile(path, "simulation file", kMaxSimulationFileBytes), path);
+}
+
+}  // namespace pushgrasp::planner

@@ -1,0 +1,96 @@
+#pragma once
+/// The push simulation file loader: a small YAML file (data/simulations/*.yaml) describing one
+/// straight push of one object by one pusher, for `pushgrasp simulate`. The format is documented
+/// in planner/README.md ("Push simulation files").
+
+#include <cstddef>
+#include <optional>
+#include <string>
+
+#include "geometry/diagnostics.hpp"
+#include "geometry/planar.hpp"
+#include "geometry/pose2.hpp"
+#include "regions/hand_profile.hpp"
+#include "regions/object_shape.hpp"
+#include "regions/push_simulator.hpp"
+#include "regions/pushing_model.hpp"
+
+namespace pushgrasp::planner {
+
+namespace frames {
+/// P: the pusher frame of a simulation at push travel 0, origin at the motion's start, +y along
+/// the push direction (regions/push_simulator.hpp). At travel s the pusher is at (0, s) in P.
+struct Pusher {};
+}  // namespace frames
+
+using Pose2WP = geometry::Pose2<geometry::frames::World, frames::Pusher>;
+using Pose2PO = geometry::Pose2<frames::Pusher, geometry::frames::Object>;
+
+/// The fraction of the shape's bounding radius used as c for `pressure: point` (a point pressure
+/// means c -> 0, which the limit surface cannot take).
+inline constexpr double kPointPressureCFraction = 0.01;
+
+/// A loaded push simulation. Lengths in metres, angles in radians, world frame unless named.
+/// A Simulation returned by ParseSimulation/LoadSimulation satisfies every check listed there.
+struct Simulation {
+  enum class PusherKind { kCircle, kHand };
+
+  std::string file{};  ///< the file name used in diagnostics
+  regions::ObjectShape shape;
+  geometry::Pose2WO X_WO;  ///< the object's start pose; theta wrapped to [-pi, pi]
+
+  PusherKind pusher_kind = PusherKind::kCircle;
+  double pusher_radius = 0;                     ///< kCircle: the disk's radius (> 0)
+  std::string hand_file{};                      ///< kHand: the path, resolved against `file`'s directory
+  std::optional<regions::HandGeometry> hand{};  ///< kHand: the loaded hand
+  double aperture = 0;                          ///< kHand: the distance between the finger axes
+  regions::PusherProfile pusher{};              ///< the pusher in P (the disk, or PushGraspProfile)
+
+  geometry::Vec2 start = geometry::Vec2::Zero();  ///< where P's origin starts (world)
+  geometry::Vec2 direction{0, 1};                  ///< unit push direction (world)
+  double distance = 0;                             ///< push travel (> 0)
+
+  double mu = 0;                                       ///< pusher-object friction (>= 0)
+  std::optional<regions::PressureModel> pressure{};    ///< where c came from; nullopt when c was given
+  double c = 0;                                        ///< the limit-surface constant used (> 0)
+  geometry::Vec2 cof_offset = geometry::Vec2::Zero();  ///< centre of friction, object frame
+
+  /// step and contact_tolerance from the file (or the defaults); max_travel = distance.
+  regions::SimulationOptions options{};
+
+  /// The pusher frame at travel 0 in the world: origin `start`, rotated so +y is `direction`.
+  Pose2WP X_WP() const;
+  /// The object's start pose in P.
+  Pose2PO X_PO() const { return X_WP().Inverse() * X_WO; }
+  /// The parameters SimulatePush takes.
+  regions::PushParameters Parameters() const { return {mu, c, cof_offset}; }
+};
+
+/// "uniform", "rim" or "point".
+std::string ToString(regions::PressureModel model);
+
+/// Parses a simulation from YAML text. `file_name` locates diagnostics, and a relative hand
+/// path is resolved against its directory. Throws geometry::InputError listing every problem
+/// found, each at file:line:column of the offending node: YAML syntax errors; missing, unknown
+/// (with a suggestion) or duplicate fields, and fields that do not belong to the pusher type;
+/// values of the wrong type; sizes, radii, distance, c, step or contact_tolerance not > 0, mu
+/// < 0; unknown object types, pusher types or pressure models; both or neither of pressure and
+/// c; a zero direction vector; a cof_offset outside the footprint; a hand file that cannot be
+/// loaded (a diagnostic at `pusher.hand`, followed by the hand file's own diagnostics); an
+/// aperture outside the hand's limits (2 finger_radius, palm_width - 2 finger_radius] or one the
+/// object does not fit through (cylinder: radius >= aperture/2 - finger_radius; box: its smaller
+/// side >= aperture - 2 finger_radius); more than kMaxSimulationSteps steps; and a start pose
+/// where the object penetrates the pusher by more than contact_tolerance.
+Simulation ParseSimulation(const std::string& text, const std::string& file_name);
+
+/// Reads and parses the simulation file at `path` (diagnostics name `path`). Throws
+/// geometry::InputError as ParseSimulation does, and also when the file cannot be read or
+/// exceeds kMaxSimulationFileBytes.
+Simulation LoadSimulation(const std::string& path);
+
+/// Simulation files larger than this are rejected unread (one is a few hundred bytes).
+inline constexpr std::size_t kMaxSimulationFileBytes = 1u << 20;
+/// distance / step may not exceed this (a few microseconds per step: about 10 s at most).
+inline constexpr double kMaxSimulationSteps = 1e6;
+
+}  // namespace pushgrasp::planner

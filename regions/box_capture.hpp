@@ -1,0 +1,89 @@
+#pragma once
+/// Push-grasp capture of a box by the hand profile, traced with the forward simulator
+/// (MECHANICS.md section 6: no closed form is known for boxes).
+///
+/// Translation invariance reduces the capture region to one function per orientation: with
+/// T(x, theta) = y_contact(x, theta) - d*(x, theta) (the start height whose push is captured
+/// after exactly zero travel past first contact, shifted back by d*), a start pose in front of
+/// the hand is captured within push distance d iff y <= d + T(x, theta). T does not depend on d,
+/// so it is traced once per slice and serves every push distance; regions for longer pushes
+/// contain those for shorter ones exactly.
+///
+/// Per slice [theta_lo, theta_hi]:
+///  - T is simulated for every parameter extreme (mu_lo/mu_hi x c_lo/c_hi x each COF), keeping
+///    the worst (smallest) value, at orientations every theta step (half a degree) and at the middle
+///    of each step, and again in the halves of every theta interval whose middle dips below its
+///    ends (down to the theta resolution),
+///    along x on a grid that is bisected wherever the outcome changes or T changes by more
+///    than the y tolerance, down to the x resolution (tracing the boundary, not gridding the
+///    plane);
+///  - between x samples the top is the smaller neighbour, lowered by the simulator's step
+///    error, and intervals next to an uncaptured sample are left out;
+///  - the bottom is exact: poses whose footprint, swept over the slice, lies in front of the
+///    hand (the hand's C-obstacle swept towards -y, removed with exact polygon operations).
+/// The result is an inner bound up to the stated tolerance (sampling in x and theta, simulator
+/// error), which the soundness test checks by simulating 10,000 poses inside it.
+
+#include <vector>
+
+#include "regions/hand_profile.hpp"
+#include "regions/parameter_ranges.hpp"
+#include "regions/sliced_region.hpp"
+#include "regions/push_simulator.hpp"
+
+namespace pushgrasp::regions {
+
+struct BoxCaptureOptions {
+  double theta_step = M_PI / 360;        ///< uniform theta samples per slice at this spacing (rad)
+  double theta_resolution = M_PI / 1440;  ///< theta bisection stops at this spacing (rad)
+  double x_grid = 0.01;           ///< initial spacing of lateral samples (m)
+  double x_resolution = 1e-4;     ///< bisection stops at this spacing (m)
+  double y_tolerance = 1e-3;      ///< bisect while neighbouring T differ by more (m)
+  SimulationOptions simulation;   ///< step, contact tolerance; max_travel is set per trace
+  double max_travel_after_contact = 0.3;  ///< d* beyond this counts as never captured (m)
+};
+
+/// T(x) on one slice at its x samples (increasing x); -infinity where some theta sample and
+/// parameter extreme is not captured.
+struct CaptureTrace {
+  ThetaInterval theta;
+  std::vector<double> x;
+  std::vector<double> top;  ///< T(x_i): worst over the theta samples and parameter extremes
+  int simulations = 0;  ///< upper bound: a failing extreme ends a capture line early
+};
+
+class BoxCapture {
+ public:
+  /// Throws std::invalid_argument for a non-box shape, an aperture the hand cannot take, bad
+  /// ranges or options.
+  BoxCapture(const ObjectShape& shape, const HandGeometry& hand, double aperture, const PushParameterRanges& ranges,
+             const BoxCaptureOptions& options = {});
+
+  /// T(x, theta), worst over the parameter extremes, by simulation (-infinity if any extreme
+  /// escapes, jams or needs more than max_travel_after_contact).
+  double CaptureLine(double x, double theta) const;
+
+  /// Traces T over a slice (see the file comment).
+  CaptureTrace Trace(const ThetaInterval& theta) const;
+
+  /// The inner polygon of C(a, d) on the slice of `trace`: front region ∩ staircase under
+  /// d + T. `front` is FrontRegion(trace.theta).
+  PolygonSet SliceRegion(const CaptureTrace& trace, const PolygonSet& front, double distance) const;
+
+  /// Positions whose footprint, swept over the slice, lies in front of the hand (reachable
+  /// from far in front along -y without touching it): exact, outer-bounded hand and sweep.
+  PolygonSet FrontRegion(const ThetaInterval& theta) const;
+
+  /// Margin subtracted from the top for the simulator's step error (m).
+  double SimulationMargin() const;
+
+ private:
+  ObjectShape shape_;
+  HandGeometry hand_;
+  double aperture_;
+  PusherProfile profile_;
+  std::vector<PushParameters> extremes_;
+  BoxCaptureOptions options_;
+};
+
+}  // namespace pushgrasp::regions

@@ -1,0 +1,152 @@
+#pragma once
+/// A step-converged quasi-static forward simulator of one object pushed by one rigid pusher
+/// profile (MECHANICS.md sections 2, 3, 5 and 7), for validating capture regions.
+///
+/// Everything is simulated in the pusher frame P (hand_profile.hpp): the pusher is fixed and
+/// moves along +y of P in the world, so an object at rest in the world moves by (0, -1) in P per
+/// unit of push travel s. The pusher does not rotate, so P is a translating frame. The object is
+/// a rounded convex polygon (box: its rectangle; cylinder: a point dilated by the radius) at pose
+/// X_PO = (x, y, theta), origin at the footprint centre.
+///
+/// Per step: find the contacts (feature pairs within a tolerance; per pusher part the closest
+/// pair, or the two ends of a line contact), solve the quasi-static twist by exact case analysis
+/// over the contact modes (ellipsoidal limit surface, Coulomb friction), integrate it in SE(2)
+/// with the midpoint rule (exact exponential per stage), and project out penetration along the
+/// contact normals. Free travel (no contact) is skipped exactly (conservative advancement).
+
+#include <array>
+#include <limits>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "geometry/planar.hpp"
+#include "regions/hand_profile.hpp"
+#include "regions/object_shape.hpp"
+#include "regions/pushing_model.hpp"
+
+namespace pushgrasp::regions {
+
+/// Most vertices of a simulated footprint polygon.
+inline constexpr int kMaxSimulatedVertices = 16;
+/// Most contacts the twist solver takes at once (after merging a line contact into its two
+/// ends); the case analysis costs up to 4^k small solves.
+inline constexpr int kMaxSimulatedContacts = 6;
+
+/// The footprint as the simulator sees it: the points within `radius` of a convex polygon given
+/// by its vertices in the object frame (counter-clockwise; a single vertex is a disk).
+struct RoundedPolygon {
+  std::vector<Vec2> vertices;
+  double radius = 0;
+
+  /// A box's rectangle (radius 0) or a cylinder's disk (one vertex at the origin, radius R).
+  static RoundedPolygon Footprint(const ObjectShape& shape);
+  /// Throws std::invalid_argument naming the problem unless there are 1 or 3..16 finite
+  /// vertices forming a strictly convex counter-clockwise polygon and radius is finite, >= 0
+  /// (> 0 for a single vertex).
+  void Validate() const;
+  /// True when the object-frame point p_O lies in the rounded polygon (boundary included).
+  bool Contains(const Vec2& p_O) const;
+};
+
+/// Physical parameters of a push.
+struct PushParameters {
+  double mu = 0;                   ///< pusher-object friction coefficient, finite and >= 0
+  double c = 0;                    ///< limit-surface constant m_max / f_max, finite and > 0
+  Vec2 cof_offset = Vec2::Zero();  ///< centre of friction in the object frame (in the footprint)
+
+  /// Throws std::invalid_argument naming the field unless mu, c and cof_offset are valid
+  /// (SimulatePush also checks that cof_offset lies in the footprint).
+  void Validate() const;
+};
+
+struct SimulationOptions {
+  double step = 1e-4;               ///< push travel per integration step (m), > 0
+  double contact_tolerance = 2e-5;  ///< feature pairs closer than this are in contact (m), > 0
+  double max_travel = 0.5;          ///< push travel after which the simulation stops (m), >= 0
+  bool record_trajectory = true;    ///< keep every step's pose in the result
+
+  /// Throws std::invalid_argument naming the field unless all values are finite and in range.
+  void Validate() const;
+};
+
+/// An object pose in the pusher frame after a push travel (theta is not wrapped).
+struct SimulatedPose {
+  double travel = 0;
+  double x = 0, y = 0, theta = 0;
+};
+
+enum class PushOutcome {
+  kCaptured,   ///< touching the palm, inside the capture strip, moving rigidly with the pusher
+  kEscaped,    ///< out of contact and the free motion can never touch the pusher again
+  kJammed,     ///< no contact-mode assignment is consistent
+  kMaxTravel,  ///< still being pushed (or still ahead of the pusher) at max_travel
+};
+
+/// "captured", "escaped", "jammed" or "max travel".
+std::string ToString(PushOutcome outcome);
+
+struct SimulationResult {
+  PushOutcome outcome = PushOutcome::kMaxTravel;
+  /// Travel at capture; +infinity unless captured.
+  double capture_travel = std::numeric_limits<double>::infinity();
+  /// Travel at the first contact (exact: free travel is skipped analytically); +infinity if the
+  /// object was never touched.
+  double first_contact_travel = std::numeric_limits<double>::infinity();
+  /// The pose where the outcome was decided: at capture, at the jam, at max_travel, or for an
+  /// escape where the object lost its last contact (the start pose if it never touched).
+  SimulatedPose final_pose;
+  /// The start, the first contact, every step and the final pose (if record_trajectory).
+  std::vector<SimulatedPose> trajectory;
+  int steps = 0;  ///< integration steps taken in contact
+};
+
+/// Simulates pushing `footprint` from `start` by `pusher` until it is captured (only if
+/// pusher.Captures()), escapes, jams, or the travel reaches start.travel + max_travel. All
+/// travels in the result are start.travel plus the push travel.
+/// - Capture: a contact with a kPalm part, the footprint inside [capture_x_lo, capture_x_hi]
+///   widened by contact_tolerance, and a solved twist equal to the pusher's velocity to 1e-10
+///   (an object that only approaches rigid motion asymptotically is not captured: the
+///   decision errs on the side of an inner capture region).
+/// - A rigid translation with the pusher that is not a capture never changes (the pose is
+///   constant in the pusher frame), so it is fast-forwarded to max_travel.
+/// - Steps are `step` long, shortened so that a feature pair not yet in contact arrives at half
+///   the tolerance at the end of a step, and so that no step turns the object by more than
+///   0.02 rad. Each step's modes are tried first from the previous step's (continuity where
+///   several mode assignments are consistent), then in SolveQuasiStaticTwist's order.
+/// - A face within contact_tolerance of flush counts as flush: a box funnelled onto the palm
+///   ends up to about contact_tolerance / face length rad off exactly flush.
+/// Throws std::invalid_argument for invalid inputs, a pusher with no parts (or more than 64),
+/// or a start pose penetrating the pusher by more than contact_tolerance.
+/// Cost: about 1 microsecond per step in contact (no heap allocation in the step loop); free
+/// travel costs a few distance evaluations whatever its length.
+SimulationResult SimulatePush(const RoundedPolygon& footprint, const SimulatedPose& start,
+                              const PusherProfile& pusher, const PushParameters& params,
+                              const SimulationOptions& options = {});
+/// The same for an ObjectShape (RoundedPolygon::Footprint(shape)).
+SimulationResult SimulatePush(const ObjectShape& shape, const SimulatedPose& start, const PusherProfile& pusher,
+                              const PushParameters& params, const SimulationOptions& options = {});
+
+/// The quasi-static twist of one step.
+struct QuasiStaticSolution {
+  Twist twist;  ///< (vx, vy, omega) about the COF, object frame, per unit push travel
+  std::array<ContactMode, kMaxSimulatedContacts> modes{};  ///< modes[i] of contacts[i]
+};
+
+/// The object's twist when a rigid pusher moving with v_p (object frame) touches it at
+/// `contacts` (r from the COF, n unit from the pusher into the object): with M = diag(1, 1, c^2),
+/// M V = sum_i (lambda_n_i J_n_i + lambda_t_i J_t_i), normal velocity u_n_i >= 0 complementary
+/// to lambda_n_i >= 0, and Coulomb friction with coefficient mu (sliding along the friction-cone
+/// edge that opposes the slip). Exact case analysis: the first consistent mode assignment, in
+/// the order all contacts in their preferred mode (sticking; separating where v_p . n_i <= 0),
+/// then fewer contacts out of it, fewer of them separating (or sticking) first. Several
+/// assignments can be consistent (frictional indeterminacy); the order decides. std::nullopt
+/// when none is consistent (jammed). Throws std::invalid_argument for more than
+/// kMaxSimulatedContacts contacts. Modes follow PointPushResponse: kSlidingPlus is the edge
+/// f = n + mu t (the object slides along -t relative to the pusher).
+std::optional<QuasiStaticSolution> SolveQuasiStaticTwist(std::span<const PointContact> contacts,
+                                                         const Eigen::Vector2d& v_p, double mu,
+                                                         const LimitSurface& ls);
+
+}  // namespace pushgrasp::regions

@@ -1,0 +1,8 @@
+# The can starts on the right finger.
+object:
+  type: cylinder
+  dimensions: [0.12, 0.033]
+  pose: {position: [0.09, 0.05]}
+pusher: {type: hand, hand: ../../../data/hands/barrett.yaml, aperture: 0.16}
+motion: {start: [0, 0], direction: [0, 1], distance: 0.2}
+physics: {mu: 0.5, pressure: uniform}

@@ -1,0 +1,217 @@
+// Capture regions against the forward simulator (DESIGN.md section 7): poses sampled inside
+// C(a, d) are each simulated at every parameter extreme and must all be captured within d
+// (cylinders: within d plus the simulator's step error, since the closed-form region reaches the
+// exact boundary; box regions already keep that margin). Tightness compares the region's area
+// with the true capture set, estimated from simulations on a dense lateral grid (translation
+// invariance makes one simulation per column exact in y: the set is y_contact <= y <=
+// y_contact + d - d*(x)).
+//
+// PUSHGRASP_SOUNDNESS_SAMPLES overrides the number of poses per shape (default 10,000).
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <iostream>
+#include <random>
+
+#include "regions/box_capture.hpp"
+#include "regions/capture_region.hpp"
+#include "regions/push_simulator.hpp"
+#include "support/sampling.hpp"
+
+namespace pushgrasp::regions {
+namespace {
+
+using testing::Uniform;
+
+/// The simulator's step error at the default step (its convergence test bounds it by 0.1 mm).
+constexpr double kSimulatorError = 1e-4;
+
+HandGeometry Hand() {
+  HandGeometry hand;
+  hand.name = "test";
+  hand.palm_width = 0.28;
+  hand.finger_radius = 0.012;
+  hand.finger_length = 0.09;
+  hand.wrist_length = 0.12;
+  hand.pushing_height = 0.03;
+  hand.apertures = {0.08, 0.10, 0.12, 0.14, 0.16, 0.18, 0.20, 0.22, 0.24};
+  return hand;
+}
+
+int Samples() {
+  const char* text = std::getenv("PUSHGRASP_SOUNDNESS_SAMPLES");
+  return text ? std::atoi(text) : 10000;
+}
+
+struct Pose {
+  double x, y, theta;
+};
+
+/// Uniform samples of a sliced region (slices weighted by measure).
+std::vector<Pose> SamplePoses(const SlicedRegion& region, int count, std::mt19937_64& rng) {
+  std::vector<double> weights;
+  for (const Slice& s : region.slices()) weights.push_back(s.xy.Area() * s.theta.Width());
+  std::discrete_distribution<std::size_t> pick(weights.begin(), weights.end());
+  std::vector<Pose> poses;
+  while (static_cast<int>(poses.size()) < count) {
+    const Slice& s = region.slices()[pick(rng)];
+    const geometry::Box2d box = s.xy.Bounds();
+    const Vec2 p(Uniform(rng, box.min.x(), box.max.x()), Uniform(rng, box.min.y(), box.max.y()));
+    if (!s.xy.ContainsPoint(p)) continue;
+    poses.push_back({p.x(), p.y(), Uniform(rng, s.theta.lo, s.theta.hi)});
+  }
+  return poses;
+}
+
+/// Simulates `pose` at every extreme; returns a description of the first failure, or "".
+std::string CheckCaptured(const ObjectShape& shape, const PusherProfile& profile, const PushParameterRanges& ranges,
+                          const Pose& pose, double distance, double slack) {
+  SimulationOptions options;
+  options.record_trajectory = false;
+  options.max_travel = distance + slack;
+  for (const PushParameters& params : ranges.Extremes()) {
+    const SimulationResult r = SimulatePush(shape, {0, pose.x, pose.y, pose.theta}, profile, params, options);
+    if (r.outcome != PushOutcome::kCaptured || r.capture_travel > distance + slack) {
+      std::ostringstream why;
+      why << "pose (" << pose.x << ", " << pose.y << ", " << pose.theta << ") mu " << params.mu << " c " << params.c
+          << ": " << ToString(r.outcome) << " at travel " << r.final_pose.travel;
+      return why.str();
+    }
+  }
+  return "";
+}
+
+struct Case {
+  double aperture, distance;
+  ThetaInterval theta;  // boxes: the orientations sampled
+};
+
+TEST(CaptureSoundnessTest, CylinderPosesInsideAreCapturedAtEveryExtreme) {
+  const ObjectShape can = ObjectShape::Cylinder(0.033, 0.12);
+  const PushParameterRanges ranges = PushParameterRanges::Defaults(can);
+  const std::vector<Case> cases = {{0.10, 0.06, {}}, {0.10, 0.15, {}}, {0.16, 0.08, {}},
+                                   {0.16, 0.20, {}}, {0.24, 0.10, {}}, {0.24, 0.15, {}}};
+  std::mt19937_64 rng(11);
+  int simulated = 0, failures = 0;
+  std::string first_failure;
+  for (const Case& c : cases) {
+    const CaptureRegion region = PushGraspCaptureRegionInner(can, Hand(), c.aperture, c.distance, ranges);
+    const PusherProfile profile = Hand().PushGraspProfile(c.aperture);
+    for (const Pose& pose : SamplePoses(region.region, Samples() / static_cast<int>(cases.size()) + 1, rng)) {
+      const std::string failure = CheckCaptured(can, profile, ranges, pose, c.distance, kSimulatorError);
+      ++simulated;
+      if (!failure.empty() && failures++ == 0) first_failure = failure;
+    }
+  }
+  EXPECT_GE(simulated, Samples());
+  EXPECT_EQ(failures, 0) << first_failure;
+}
+
+TEST(CaptureSoundnessTest, BoxPosesInsideAreCapturedAtEveryExtreme) {
+  const ObjectShape box = ObjectShape::Box(0.10, 0.06, 0.20);
+  const PushParameterRanges ranges = PushParameterRanges::Defaults(box);
+  // Slices of the default 36: flush with the long side, at 30-40 degrees, and near the short side.
+  const std::vector<Case> cases = {{0.16, 0.08, {0.0, 0.1}},
+                                   {0.16, 0.15, {0.55, 0.65}},
+                                   {0.24, 0.10, {1.45, 1.55}},
+                                   {0.24, 0.15, {0.0, 0.1}}};
+  std::mt19937_64 rng(12);
+  int simulated = 0, failures = 0;
+  std::string first_failure;
+  for (const Case& c : cases) {
+    const PushGraspCapture capture(box, Hand(), c.aperture, ranges);
+    const CaptureRegion region = capture.RegionOver(c.distance, c.theta);
+    ASSERT_FALSE(region.region.IsEmpty()) << "aperture " << c.aperture;
+    const PusherProfile profile = Hand().PushGraspProfile(c.aperture);
+    for (const Pose& pose : SamplePoses(region.region, Samples() / static_cast<int>(cases.size()) + 1, rng)) {
+      const std::string failure = CheckCaptured(box, profile, ranges, pose, c.distance, 0.0);
+      ++simulated;
+      if (!failure.empty() && failures++ < 20) first_failure += failure + "\n";
+    }
+  }
+  EXPECT_GE(simulated, Samples());
+  EXPECT_EQ(failures, 0) << first_failure;
+  std::cout << failures << " of " << simulated << " box poses not captured\n";
+}
+
+/// Area of the true capture set on one slice, estimated on a dense lateral grid: a column at x is
+/// captured for y from the highest first contact over the slice (41 orientations; free travel
+/// only, so cheap) up to d + T(x), T the worst capture line over orientations every half
+/// degree (twice as dense as the region's uniform samples) and every extreme.
+double TrueSliceArea(const BoxCapture& tracer, const ObjectShape& shape, const HandGeometry& hand, double aperture,
+                     const ThetaInterval& theta, double distance, double dx) {
+  const PusherProfile profile = hand.PushGraspProfile(aperture);
+  const double reach = aperture / 2 + hand.finger_radius + shape.BoundingRadius();
+  const double far = hand.finger_length + shape.BoundingRadius() + 0.01;
+  SimulationOptions probe;
+  probe.max_travel = far;
+  probe.record_trajectory = false;
+  double area = 0;
+  for (double x = -reach + dx / 2; x < reach; x += dx) {
+    double top = INFINITY;
+    const int orientations = static_cast<int>(std::ceil(theta.Width() / (M_PI / 360))) + 1;
+    for (int k = 0; k < orientations && top > -INFINITY; ++k) {
+      top = std::min(top, tracer.CaptureLine(x, theta.lo + theta.Width() * k / (orientations - 1)));
+    }
+    if (top == -INFINITY) continue;
+    double bottom = -INFINITY;
+    for (int k = 0; k < 41; ++k) {
+      // A frictionless probe stops at first contact: only first_contact_travel is used.
+      const SimulationResult contact =
+          SimulatePush(shape, {0, x, far, theta.lo + theta.Width() * k / 40}, profile, {0.0, shape.BoundingRadius()}, probe);
+      bottom = std::max(bottom, far - contact.first_contact_travel);
+    }
+    area += std::max(0.0, distance + top - bottom) * dx;
+  }
+  return area;
+}
+
+TEST(CaptureTightnessTest, BoxRegionsCoverAtLeast85PercentOfTheTrueSet) {
+  const ObjectShape box = ObjectShape::Box(0.10, 0.06, 0.20);
+  const PushParameterRanges ranges = PushParameterRanges::Defaults(box);
+  for (const Case& c : {Case{0.16, 0.12, {0.01, M_PI / 18 - 0.01}}, Case{0.24, 0.12, {7 * M_PI / 18 + 0.01, 8 * M_PI / 18 - 0.01}}}) {
+    const PushGraspCapture capture(box, Hand(), c.aperture, ranges);
+    const CaptureRegion region = capture.RegionOver(c.distance, c.theta);
+    ASSERT_EQ(region.region.slices().size(), 1u);
+    const BoxCapture tracer(box, Hand(), c.aperture, ranges);
+    const ThetaInterval slice = region.region.slices()[0].theta;
+    const double truth = TrueSliceArea(tracer, box, Hand(), c.aperture, slice, c.distance, 5e-4);
+    const double ratio = region.region.slices()[0].xy.Area() / truth;
+    std::cout << "box aperture " << c.aperture << " slice [" << slice.lo << ", " << slice.hi
+              << "]: area ratio " << ratio << "\n";
+    EXPECT_GE(ratio, 0.85);
+    EXPECT_LE(ratio, 1.0 + 1e-9);
+  }
+}
+
+TEST(CaptureTightnessTest, CylinderRegionsCoverAtLeast98PercentOfTheSimulatedSet) {
+  const ObjectShape can = ObjectShape::Cylinder(0.033, 0.12);
+  const PushParameterRanges ranges = PushParameterRanges::Defaults(can);
+  const HandGeometry hand = Hand();
+  for (const double aperture : {0.10, 0.16, 0.24}) {
+    const double d = 0.15;
+    const PusherProfile profile = hand.PushGraspProfile(aperture);
+    const double reach = aperture / 2, far = hand.finger_length + 0.05, dx = 2.5e-4;
+    double truth = 0;
+    for (double x = -reach + dx / 2; x < reach; x += dx) {
+      double top = INFINITY, bottom = 0;
+      for (const PushParameters& params : ranges.Extremes()) {
+        SimulationOptions options;
+        options.record_trajectory = false;
+        options.max_travel = far + d;
+        const SimulationResult r = SimulatePush(can, {0, x, far, 0}, profile, params, options);
+        bottom = far - r.first_contact_travel;
+        top = r.outcome == PushOutcome::kCaptured ? std::min(top, far - r.capture_travel) : -INFINITY;
+      }
+      if (std::isfinite(top)) truth += std::max(0.0, d + top - bottom) * dx;
+    }
+    const double ratio = PushGraspCaptureRegionInner(can, hand, aperture, d, ranges).region.slices()[0].xy.Area() / truth;
+    std::cout << "cylinder aperture " << aperture << ": area ratio " << ratio << "\n";
+    EXPECT_GE(ratio, 0.98);
+    EXPECT_LE(ratio, 1.0 + 2e-3);  // the simulated set carries the simulator's step error
+  }
+}
+
+}  // namespace
+}  // namespace pushgrasp::regions
