@@ -14,6 +14,7 @@ add_library(pushgrasp_regions
   disk_capture.cpp
   capture_region.cpp
   box_capture.cpp
+  sweep_capture.cpp
 )
 add_library(pushgrasp::regions ALIAS pushgrasp_regions)
 target_link_libraries(pushgrasp_regions PUBLIC pushgrasp::geometry PRIVATE pushgrasp_warnings)

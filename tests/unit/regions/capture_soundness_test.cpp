@@ -17,6 +17,7 @@
 #include "regions/box_capture.hpp"
 #include "regions/capture_region.hpp"
 #include "regions/push_simulator.hpp"
+#include "regions/sweep_capture.hpp"
 #include "support/sampling.hpp"
 
 namespace pushgrasp::regions {
@@ -133,6 +134,88 @@ TEST(CaptureSoundnessTest, BoxPosesInsideAreCapturedAtEveryExtreme) {
   EXPECT_GE(simulated, Samples());
   EXPECT_EQ(failures, 0) << first_failure;
   std::cout << failures << " of " << simulated << " box poses not captured\n";
+}
+
+/// The simulated pose at `travel`: before first contact the start moved by -travel; after it
+/// the last recorded pose at or before that travel (a fast-forwarded rigid translation keeps it).
+SimulatedPose PoseAt(const SimulationResult& r, const Pose& start, double travel) {
+  if (travel <= r.first_contact_travel) return {travel, start.x, start.y - travel, start.theta};
+  SimulatedPose at = r.trajectory.front();
+  for (const SimulatedPose& p : r.trajectory) {
+    if (p.travel <= travel + 1e-12) at = p;
+  }
+  return at;
+}
+
+// nu along a push-grasp (shrinking capture regions, grown by their certified gap) holds every
+// simulated pose of objects starting in U, at every sampled travel and parameter extreme.
+TEST(CaptureSoundnessTest, CylinderNuHoldsSimulatedPosesAlongThePush) {
+  const ObjectShape can = ObjectShape::Cylinder(0.033, 0.12);
+  const PushParameterRanges ranges = PushParameterRanges::Defaults(can);
+  const HandGeometry hand = Hand();
+  const PushGraspCapture capture(can, hand, 0.16, ranges);
+  const SlicedRegion u = SlicedRegion::FullCircle(PolygonSet::Disk({0.035, 0.16}, 0.02, 32, Bound::kOuter));
+  const MinimumPushDistance m = capture.MinimumDistance(u, 0.5);
+  ASSERT_TRUE(m.possible) << m.reason;
+  const std::vector<UncertaintyAlongPush> nu = capture.UncertaintyDuringPush(m.distance, 10);
+  const PusherProfile profile = hand.PushGraspProfile(0.16);
+  std::mt19937_64 rng(14);
+  int checked = 0, outside = 0;
+  for (const Pose& pose : SamplePoses(u, 250, rng)) {
+    for (const PushParameters& params : ranges.Extremes()) {
+      SimulationOptions options;
+      options.max_travel = m.distance;
+      const SimulationResult r = SimulatePush(can, {0, pose.x, pose.y, pose.theta}, profile, params, options);
+      for (const UncertaintyAlongPush& step : nu) {
+        const SimulatedPose at = PoseAt(r, pose, step.travel);
+        ++checked;
+        outside += !step.region.ContainsPose(at.x, at.y, at.theta);
+      }
+    }
+  }
+  EXPECT_EQ(checked, 250 * 4 * static_cast<int>(nu.size()));
+  EXPECT_EQ(outside, 0);
+}
+
+// A sweep keeps every pose of its capture region in front of the surface, and nu along the
+// sweep holds the simulated poses at every sampled travel.
+TEST(CaptureSoundnessTest, CylinderSweepPosesStayInFrontAndInsideNu) {
+  const ObjectShape can = ObjectShape::Cylinder(0.033, 0.12);
+  const PushParameterRanges ranges = PushParameterRanges::Defaults(can);
+  const HandGeometry hand = Hand();
+  const double d = 0.12;
+  const SlicedRegion region = SweepCaptureRegionInner(can, hand, 0.16, d);
+  const PusherProfile profile = hand.SweepProfile(0.16);
+  // U: a disk of positions inside the region; nu from it.
+  const SlicedRegion u = SlicedRegion::FullCircle(PolygonSet::Disk({0.02, 0.09}, 0.02, 32, Bound::kOuter));
+  ASSERT_TRUE(region.Contains(u));
+  const std::vector<UncertaintyAlongPush> nu = UncertaintyDuringSweepOuter(u, can, d, 12);
+  std::mt19937_64 rng(13);
+  int failures = 0;
+  std::string first_failure;
+  for (const Pose& pose : SamplePoses(region, 1000, rng)) {
+    for (const PushParameters& params : ranges.Extremes()) {
+      SimulationOptions options;
+      options.max_travel = d;
+      const SimulationResult r = SimulatePush(can, {0, pose.x, pose.y, pose.theta}, profile, params, options);
+      const bool in_front = r.outcome == PushOutcome::kMaxTravel && std::abs(r.final_pose.x - pose.x) < 1e-6;
+      if (!in_front && failures++ == 0) first_failure = ToString(r.outcome);
+    }
+  }
+  EXPECT_EQ(failures, 0) << first_failure;
+  int outside = 0, checked = 0;
+  for (const Pose& pose : SamplePoses(u, 300, rng)) {
+    SimulationOptions options;
+    options.max_travel = d;
+    const SimulationResult r = SimulatePush(can, {0, pose.x, pose.y, pose.theta}, profile, ranges.Extremes().back(), options);
+    for (const UncertaintyAlongPush& step : nu) {
+      const SimulatedPose at = PoseAt(r, pose, step.travel);
+      ++checked;
+      outside += !step.region.ContainsPose(at.x, at.y, at.theta);
+    }
+  }
+  EXPECT_EQ(checked, 300 * static_cast<int>(nu.size()));
+  EXPECT_EQ(outside, 0);
 }
 
 /// Area of the true capture set on one slice, estimated on a dense lateral grid: a column at x is
