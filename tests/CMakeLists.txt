@@ -57,6 +57,7 @@ pushgrasp_test(regions_property_tests
 pushgrasp_test(planner_unit_tests
   SOURCES unit/planner/scene_test.cpp unit/planner/hand_file_test.cpp unit/planner/region_report_test.cpp
           unit/planner/simulation_file_test.cpp unit/apps/cli_test.cpp unit/apps/simulate_command_test.cpp
+          unit/apps/capture_command_test.cpp
   LIBS pushgrasp::planner pushgrasp_cli nlohmann_json::nlohmann_json)
 target_compile_definitions(planner_unit_tests PRIVATE
   PUSHGRASP_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
