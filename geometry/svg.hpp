@@ -3,6 +3,7 @@
 /// for the per-step planning pictures (DESIGN.md section 6).
 
 #include <string>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -18,6 +19,12 @@ struct SvgStyle {
   double fill_opacity = 1.0;    ///< In [0, 1].
   double stroke_width_px = 1.0; ///< Screen pixels, independent of the drawing's scale; >= 0.
   std::string dash{};           ///< SVG stroke-dasharray in pixels, e.g. "4 2"; empty = solid.
+
+  /// A style in one expression: SvgStyle::Of("#2ca02c", 0.35, "#1b6e1b", 1.2, "4 3").
+  static SvgStyle Of(std::string fill, double fill_opacity, std::string stroke, double stroke_width_px,
+                     std::string dash = "") {
+    return {std::move(fill), std::move(stroke), fill_opacity, stroke_width_px, std::move(dash)};
+  }
 };
 
 /// An SVG document collecting shapes in world coordinates (metres); the world-to-pixel map is

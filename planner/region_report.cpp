@@ -37,13 +37,7 @@ constexpr double kDefaultDrawablePx = 720.0;
 // read first; translucent fills where layers may overlap.
 SvgStyle Style(const std::string& fill, double fill_opacity, const std::string& stroke, double width,
                const std::string& dash = "") {
-  SvgStyle style;
-  style.fill = fill;
-  style.fill_opacity = fill_opacity;
-  style.stroke = stroke;
-  style.stroke_width_px = width;
-  style.dash = dash;
-  return style;
+  return SvgStyle::Of(fill, fill_opacity, stroke, width, dash);
 }
 
 }  // namespace

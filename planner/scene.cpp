@@ -57,6 +57,7 @@ using yaml::MapFields;
 using yaml::MarkOf;
 using yaml::Printable;
 using yaml::Quoted;
+using yaml::ParseShape;
 using yaml::Reader;
 
 // Limits on option values: beyond them the regions are degenerate or far too costly to build.
@@ -132,45 +133,6 @@ SceneOptions ParseOptions(Reader& reader, const std::optional<Field>& field) {
   return options;
 }
 
-std::optional<regions::ObjectShape> ParseShape(Reader& reader, const MapFields& fields) {
-  const std::optional<Field> type = fields.Required("type");
-  std::optional<regions::ObjectShape::Kind> kind;
-  if (type) {
-    if (type->value.IsScalar() && type->value.Scalar() == "box") {
-      kind = regions::ObjectShape::Kind::kBox;
-    } else if (type->value.IsScalar() && type->value.Scalar() == "cylinder") {
-      kind = regions::ObjectShape::Kind::kCylinder;
-    } else if (type->value.IsScalar()) {
-      reader.Error(*type, "unknown type " + Quoted(type->value.Scalar()) + " (allowed: box, cylinder)");
-    } else {
-      reader.Error(*type, "expected a type (box or cylinder), got " + Describe(type->value));
-    }
-  }
-  const std::optional<Field> dimensions = fields.Required("dimensions");
-  if (!dimensions) return std::nullopt;
-  const std::optional<std::vector<double>> sizes = reader.ReadNumbers(*dimensions);
-  if (!sizes || !kind) return std::nullopt;
-  const bool box = *kind == regions::ObjectShape::Kind::kBox;
-  // MoveIt's SolidPrimitive order: BOX_X, BOX_Y, BOX_Z; CYLINDER_HEIGHT, CYLINDER_RADIUS.
-  const std::vector<std::string> names =
-      box ? std::vector<std::string>{"x", "y", "z"} : std::vector<std::string>{"height", "radius"};
-  if (sizes->size() != names.size()) {
-    reader.Error(*dimensions, std::string(box ? "a box" : "a cylinder") + " needs " + std::to_string(names.size()) +
-                                  " dimensions [" + JoinNames(names) + "], got " + std::to_string(sizes->size()));
-    return std::nullopt;
-  }
-  bool ok = true;
-  for (std::size_t i = 0; i < names.size(); ++i) {
-    if ((*sizes)[i] <= 0) {
-      reader.Error(Element(*dimensions, i, dimensions->value[i]),
-                   names[i] + " must be > 0, got " + FormatNumber((*sizes)[i]));
-      ok = false;
-    }
-  }
-  if (!ok) return std::nullopt;
-  if (box) return regions::ObjectShape::Box((*sizes)[0], (*sizes)[1], (*sizes)[2]);
-  return regions::ObjectShape::Cylinder((*sizes)[1], (*sizes)[0]);
-}
 
 /// The pose fields of an object: position (z, if given, must be the support height), and yaw or
 /// a quaternion about z. Returns (x, y, theta).
@@ -290,7 +252,13 @@ ObjectEntry ParseObject(Reader& reader, const Field& field, const std::optional<
 }
 
 std::string Label(const ObjectEntry& entry) {
-  return entry.field.path + (entry.name ? " " + Quoted(*entry.name) : "");
+  // Appended piece by piece: `" " + std::string&&` trips GCC 12's bogus -Wrestrict (bug 105329).
+  std::string label = entry.field.path;
+  if (entry.name) {
+    label += ' ';
+    label += Quoted(*entry.name);
+  }
+  return label;
 }
 
 /// Names must be unique.

@@ -45,6 +45,7 @@ using yaml::JoinNames;
 using yaml::MapFields;
 using yaml::MarkOf;
 using yaml::Quoted;
+using yaml::ParseShape;
 using yaml::Reader;
 
 // Geometry of the start-pose check -----------------------------------------------------------
@@ -138,42 +139,6 @@ struct ObjectEntry {
 };
 
 /// type and dimensions, as in scene files (MoveIt's SolidPrimitive order).
-std::optional<ObjectShape> ParseShape(Reader& reader, const MapFields& fields) {
-  const std::optional<Field> type = fields.Required("type");
-  std::optional<ObjectShape::Kind> kind;
-  if (type && type->value.IsScalar() && type->value.Scalar() == "box") {
-    kind = ObjectShape::Kind::kBox;
-  } else if (type && type->value.IsScalar() && type->value.Scalar() == "cylinder") {
-    kind = ObjectShape::Kind::kCylinder;
-  } else if (type && type->value.IsScalar()) {
-    reader.Error(*type, "unknown type " + Quoted(type->value.Scalar()) + " (allowed: box, cylinder)");
-  } else if (type) {
-    reader.Error(*type, "expected a type (box or cylinder), got " + Describe(type->value));
-  }
-  const std::optional<Field> dimensions = fields.Required("dimensions");
-  if (!dimensions) return std::nullopt;
-  const std::optional<std::vector<double>> sizes = reader.ReadNumbers(*dimensions);
-  if (!sizes || !kind) return std::nullopt;
-  const bool box = *kind == ObjectShape::Kind::kBox;
-  const std::vector<std::string> names =
-      box ? std::vector<std::string>{"x", "y", "z"} : std::vector<std::string>{"height", "radius"};
-  if (sizes->size() != names.size()) {
-    reader.Error(*dimensions, std::string(box ? "a box" : "a cylinder") + " needs " + std::to_string(names.size()) +
-                                  " dimensions [" + JoinNames(names) + "], got " + std::to_string(sizes->size()));
-    return std::nullopt;
-  }
-  bool ok = true;
-  for (std::size_t i = 0; i < names.size(); ++i) {
-    if (!((*sizes)[i] > 0)) {
-      reader.Error(Element(*dimensions, i, dimensions->value[i]),
-                   names[i] + " must be > 0, got " + FormatNumber((*sizes)[i]));
-      ok = false;
-    }
-  }
-  if (!ok) return std::nullopt;
-  if (box) return ObjectShape::Box((*sizes)[0], (*sizes)[1], (*sizes)[2]);
-  return ObjectShape::Cylinder((*sizes)[1], (*sizes)[0]);
-}
 
 std::optional<geometry::Pose2WO> ParsePose(Reader& reader, const Field& field) {
   if (!reader.ExpectMap(field)) return std::nullopt;

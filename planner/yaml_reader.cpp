@@ -300,4 +300,44 @@ std::string ReadInputFile(const std::string& path, const std::string& what, std:
   return text;
 }
 
+std::optional<regions::ObjectShape> ParseShape(Reader& reader, const MapFields& fields) {
+  const std::optional<Field> type = fields.Required("type");
+  std::optional<regions::ObjectShape::Kind> kind;
+  if (type) {
+    if (type->value.IsScalar() && type->value.Scalar() == "box") {
+      kind = regions::ObjectShape::Kind::kBox;
+    } else if (type->value.IsScalar() && type->value.Scalar() == "cylinder") {
+      kind = regions::ObjectShape::Kind::kCylinder;
+    } else if (type->value.IsScalar()) {
+      reader.Error(*type, "unknown type " + Quoted(type->value.Scalar()) + " (allowed: box, cylinder)");
+    } else {
+      reader.Error(*type, "expected a type (box or cylinder), got " + Describe(type->value));
+    }
+  }
+  const std::optional<Field> dimensions = fields.Required("dimensions");
+  if (!dimensions) return std::nullopt;
+  const std::optional<std::vector<double>> sizes = reader.ReadNumbers(*dimensions);
+  if (!sizes || !kind) return std::nullopt;
+  const bool box = *kind == regions::ObjectShape::Kind::kBox;
+  // MoveIt's SolidPrimitive order: BOX_X, BOX_Y, BOX_Z; CYLINDER_HEIGHT, CYLINDER_RADIUS.
+  const std::vector<std::string> names =
+      box ? std::vector<std::string>{"x", "y", "z"} : std::vector<std::string>{"height", "radius"};
+  if (sizes->size() != names.size()) {
+    reader.Error(*dimensions, std::string(box ? "a box" : "a cylinder") + " needs " + std::to_string(names.size()) +
+                                  " dimensions [" + JoinNames(names) + "], got " + std::to_string(sizes->size()));
+    return std::nullopt;
+  }
+  bool ok = true;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (!((*sizes)[i] > 0)) {
+      reader.Error(Element(*dimensions, i, dimensions->value[i]),
+                   names[i] + " must be > 0, got " + FormatNumber((*sizes)[i]));
+      ok = false;
+    }
+  }
+  if (!ok) return std::nullopt;
+  if (box) return regions::ObjectShape::Box((*sizes)[0], (*sizes)[1], (*sizes)[2]);
+  return regions::ObjectShape::Cylinder((*sizes)[1], (*sizes)[0]);
+}
+
 }  // namespace pushgrasp::planner::yaml

@@ -9,11 +9,14 @@
 #include <cstddef>
 #include <initializer_list>
 #include <optional>
+
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "geometry/diagnostics.hpp"
+
+#include "regions/object_shape.hpp"
 
 namespace pushgrasp::planner::yaml {
 
@@ -134,5 +137,9 @@ YAML::Node ParseDocument(const std::string& text, const std::string& file_name, 
 /// `path`, no location) when it is a directory, cannot be opened or read, or exceeds
 /// `max_bytes` ("the <what> is larger than N MiB", N = max_bytes / 2^20).
 std::string ReadInputFile(const std::string& path, const std::string& what, std::size_t max_bytes);
+
+/// A MoveIt SolidPrimitive among `fields`: `type` (box or cylinder) and `dimensions` (box: x, y,
+/// z; cylinder: height, radius), every size > 0. Reports what is wrong and returns nullopt.
+std::optional<regions::ObjectShape> ParseShape(Reader& reader, const MapFields& fields);
 
 }  // namespace pushgrasp::planner::yaml

@@ -19,15 +19,7 @@ void Require(bool ok, const std::string& message) {
 }
 
 std::vector<ThetaInterval> Slicing(const ObjectShape& shape, const CaptureOptions& options) {
-  Require(options.slices >= 1, "CaptureOptions: slices must be >= 1");
-  if (shape.IsRotationallySymmetric()) return {{-M_PI, M_PI}};
-  std::vector<ThetaInterval> slicing;
-  for (int i = 0; i < options.slices; ++i) {
-    const double lo = -M_PI + 2 * M_PI * i / options.slices;
-    const double hi = i + 1 == options.slices ? M_PI : -M_PI + 2 * M_PI * (i + 1) / options.slices;
-    slicing.push_back({lo, hi});
-  }
-  return slicing;
+  return UniformSlicing(options.slices, shape.IsRotationallySymmetric());
 }
 
 /// A slice interval up to the box's symmetries: a half turn (the rectangle maps onto itself)

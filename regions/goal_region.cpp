@@ -8,15 +8,7 @@ namespace pushgrasp::regions {
 namespace {
 
 std::vector<ThetaInterval> GoalSlicing(const ObjectShape& shape, const GoalRegionOptions& options) {
-  if (options.slices < 1) throw std::invalid_argument("GoalRegionOptions: slices must be >= 1");
-  if (shape.IsRotationallySymmetric()) return {{-M_PI, M_PI}};
-  std::vector<ThetaInterval> slicing;
-  for (int i = 0; i < options.slices; ++i) {
-    const double lo = -M_PI + 2 * M_PI * i / options.slices;
-    const double hi = i + 1 == options.slices ? M_PI : -M_PI + 2 * M_PI * (i + 1) / options.slices;
-    slicing.push_back({lo, hi});
-  }
-  return slicing;
+  return UniformSlicing(options.slices, shape.IsRotationallySymmetric());
 }
 
 }  // namespace

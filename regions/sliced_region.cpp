@@ -150,6 +150,18 @@ SlicedRegion SlicedRegion::Translated(const Vec2& offset) const {
   return SlicedRegion(std::move(out));
 }
 
+std::vector<ThetaInterval> UniformSlicing(int slices, bool rotationally_symmetric) {
+  if (slices < 1) throw std::invalid_argument("UniformSlicing: slices must be >= 1");
+  if (rotationally_symmetric) return {{-M_PI, M_PI}};
+  std::vector<ThetaInterval> slicing;
+  for (int i = 0; i < slices; ++i) {
+    const double lo = -M_PI + 2 * M_PI * i / slices;
+    const double hi = i + 1 == slices ? M_PI : -M_PI + 2 * M_PI * (i + 1) / slices;
+    slicing.push_back({lo, hi});
+  }
+  return slicing;
+}
+
 std::vector<ThetaInterval> WrapToCircle(double lo, double hi) {
   if (!(lo < hi)) throw std::invalid_argument("WrapToCircle: need lo < hi, got " + Format({lo, hi}));
   if (hi - lo >= 2 * M_PI) return {{-M_PI, M_PI}};

@@ -99,6 +99,10 @@ class SlicedRegion {
   std::vector<Slice> slices_;  // sorted by theta.lo
 };
 
+/// [-pi, pi] in `slices` equal intervals (the last ends exactly at pi); the full circle alone for
+/// a rotationally symmetric shape. Throws std::invalid_argument unless slices >= 1.
+std::vector<ThetaInterval> UniformSlicing(int slices, bool rotationally_symmetric);
+
 /// Splits [lo, hi] (any real numbers, lo < hi) into intervals of [-pi, pi] covering the same
 /// orientations modulo 2 pi; a width >= 2 pi gives the full circle.
 std::vector<ThetaInterval> WrapToCircle(double lo, double hi);

@@ -22,13 +22,7 @@ constexpr double kLegendRowPx = 18.0;
 
 SvgStyle Style(const std::string& fill, double fill_opacity, const std::string& stroke, double width,
                const std::string& dash) {
-  SvgStyle style;
-  style.fill = fill;
-  style.fill_opacity = fill_opacity;
-  style.stroke = stroke;
-  style.stroke_width_px = width;
-  style.dash = dash;
-  return style;
+  return SvgStyle::Of(fill, fill_opacity, stroke, width, dash);
 }
 
 Ring2d CapsuleRing(const Vec2& a, const Vec2& b, double r) {

@@ -18,6 +18,7 @@
 #include "regions/capture_region.hpp"
 #include "regions/push_simulator.hpp"
 #include "regions/sweep_capture.hpp"
+#include "support/hand.hpp"
 #include "support/sampling.hpp"
 
 namespace pushgrasp::regions {
@@ -28,17 +29,7 @@ using testing::Uniform;
 /// The simulator's step error at the default step (its convergence test bounds it by 0.1 mm).
 constexpr double kSimulatorError = 1e-4;
 
-HandGeometry Hand() {
-  HandGeometry hand;
-  hand.name = "test";
-  hand.palm_width = 0.28;
-  hand.finger_radius = 0.012;
-  hand.finger_length = 0.09;
-  hand.wrist_length = 0.12;
-  hand.pushing_height = 0.03;
-  hand.apertures = {0.08, 0.10, 0.12, 0.14, 0.16, 0.18, 0.20, 0.22, 0.24};
-  return hand;
-}
+HandGeometry Hand() { return testing::BarrettLikeHand(); }
 
 int Samples() {
   const char* text = std::getenv("PUSHGRASP_SOUNDNESS_SAMPLES");

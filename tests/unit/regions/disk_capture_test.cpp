@@ -8,6 +8,7 @@
 #include <random>
 
 #include "regions/disk_capture.hpp"
+#include "support/hand.hpp"
 #include "support/sampling.hpp"
 
 namespace pushgrasp::regions {
@@ -15,17 +16,7 @@ namespace {
 
 using testing::Uniform;
 
-HandGeometry Hand() {
-  HandGeometry hand;
-  hand.name = "test";
-  hand.palm_width = 0.28;
-  hand.finger_radius = 0.012;
-  hand.finger_length = 0.09;
-  hand.wrist_length = 0.12;
-  hand.pushing_height = 0.03;
-  hand.apertures = {0.08, 0.10, 0.12, 0.14, 0.16, 0.18, 0.20, 0.22, 0.24};
-  return hand;
-}
+HandGeometry Hand() { return testing::BarrettLikeHand(); }
 
 constexpr double kCanRadius = 0.033;
 
