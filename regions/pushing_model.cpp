@@ -70,11 +70,26 @@ PushResponse PointPushResponse(const PointContact& contact, const Vector2d& v_p,
   if (Cross(cone.velocity_minus, v_p) >= 0 && Cross(v_p, cone.velocity_plus) >= 0) {
     return {ContactMode::kSticking, StickingTwist(contact.r, v_p, ls)};
   }
-  const bool plus = Cross(v_p, cone.velocity_plus) < 0;
-  const Vector2d& v_e = plus ? cone.velocity_plus : cone.velocity_minus;
+  // Sliding on an edge of the friction cone: the edge must push (its contact-point velocity
+  // has a positive normal part, so kappa > 0) and the contact must slip against the friction it
+  // carries (f = n + mu t slips along -t, f = n - mu t along +t). The edge nearer v_p is that
+  // edge except when a small c and a long lever turn an edge past the face tangent.
+  const Vector2d t(-contact.n.y(), contact.n.x());
+  const bool nearer_plus = Cross(v_p, cone.velocity_plus) < 0;
+  for (const bool plus : {nearer_plus, !nearer_plus}) {
+    const Vector2d& v_e = plus ? cone.velocity_plus : cone.velocity_minus;
+    if (!(v_e.dot(contact.n) > 0)) continue;
+    const double kappa = v_p.dot(contact.n) / v_e.dot(contact.n);
+    const double slip = (kappa * v_e - v_p).dot(t);
+    if (plus ? slip <= 0 : slip >= 0) {
+      return {plus ? ContactMode::kSlidingPlus : ContactMode::kSlidingMinus,
+              kappa * (plus ? cone.twist_plus : cone.twist_minus)};
+    }
+  }
+  const Vector2d& v_e = nearer_plus ? cone.velocity_plus : cone.velocity_minus;
   const double kappa = v_p.dot(contact.n) / v_e.dot(contact.n);
-  return {plus ? ContactMode::kSlidingPlus : ContactMode::kSlidingMinus,
-          kappa * (plus ? cone.twist_plus : cone.twist_minus)};
+  return {nearer_plus ? ContactMode::kSlidingPlus : ContactMode::kSlidingMinus,
+          kappa * (nearer_plus ? cone.twist_plus : cone.twist_minus)};
 }
 
 FaceStickingBounds FaceContactGammas(double p_x, double p_y, double mu, const LimitSurface& ls) {

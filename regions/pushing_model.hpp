@@ -83,8 +83,9 @@ struct PushResponse {
 };
 
 /// The object's twist when a point pusher moving with v_p pushes at `contact`: sticking inside
-/// the motion cone; otherwise sliding along the nearer cone edge, scaled so that the normal
-/// velocities agree (kappa = v_p.n / v_e.n); separating when v_p.n <= 0.
+/// the motion cone; otherwise sliding along a cone edge, scaled so that the normal velocities
+/// agree (kappa = v_p.n / v_e.n): the nearer edge, unless (small c, long lever) it would need a
+/// pulling force or slip with its friction, then the other; separating when v_p.n <= 0.
 PushResponse PointPushResponse(const PointContact& contact, const Eigen::Vector2d& v_p, double mu,
                                const LimitSurface& ls);
 

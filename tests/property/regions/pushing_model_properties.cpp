@@ -117,6 +117,9 @@ RC_GTEST_PROP(PushingModel, SlidingKeepsNormalVelocityAndFollowsTheConeEdge, ())
   RC_CLASSIFY(response.mode == ContactMode::kSticking, "sticking");
   const Vector2d v_contact = PointVelocity(response.twist, rcnt.contact.r);
   RC_ASSERT(std::abs(v_contact.dot(n) - v_p.dot(n)) <= 1e-12);  // no penetration, no separation
+  // The pusher can only push: the contact force, M V on the limit surface, has a positive normal
+  // part (a small c and a long lever can turn the nearer cone edge past the tangent).
+  RC_ASSERT(ls.WrenchFor(response.twist).head<2>().dot(n) > 0);
   if (response.mode == ContactMode::kSticking) {
     RC_ASSERT((v_contact - v_p).norm() <= 1e-12);
   } else {

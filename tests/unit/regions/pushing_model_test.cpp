@@ -85,3 +85,22 @@ TEST(DiskPushTest, HeadOnContactIsPushedForeverAndTravelShrinksOffCentre) {
 
 }  // namespace
 }  // namespace pushgrasp::regions
+
+namespace pushgrasp::regions {
+namespace {
+
+// With a small c, a long lever and a large mu the cone edge nearer the push can turn past the
+// face tangent; sliding along it would need a pulling force. The consistent answer slides along
+// the other edge (found by the forward simulator's independent solver).
+TEST(PushingModelTest, SlidingNeverNeedsAPullingForce) {
+  const PointContact contact{{0.0661, 0.0168}, Eigen::Vector2d(-0.9716, 0.2365).normalized()};
+  const LimitSurface ls(0.0088);
+  const Eigen::Vector2d t(-contact.n.y(), contact.n.x());
+  const Eigen::Vector2d v_p = std::cos(-1.3) * contact.n + std::sin(-1.3) * t;  // steep, along -t
+  const PushResponse response = PointPushResponse(contact, v_p, 1.084, ls);
+  EXPECT_EQ(response.mode, ContactMode::kSlidingMinus);
+  EXPECT_GT(ls.WrenchFor(response.twist).head<2>().dot(contact.n), 0);
+}
+
+}  // namespace
+}  // namespace pushgrasp::regions
