@@ -1,10 +1,18 @@
 add_executable(region_bench region_bench.cpp)
 target_link_libraries(region_bench PRIVATE pushgrasp::regions nlohmann_json::nlohmann_json pushgrasp_warnings)
 
-# Benchmarks run once in the test suite (quick mode) so they cannot rot; the smoke run also
-# fails if the exact test ever accepts a case that crosses the goal region's boundary. Not in the
-# sanitizer build: there it takes minutes, and its code paths are the library's, which the other
-# tests already cover under the sanitizers.
+# Capture regions against the paper's grid of simulated start poses. The hand file is read from
+# the source tree by default (--hand PATH overrides it).
+add_executable(capture_bench capture_bench.cpp)
+target_link_libraries(capture_bench PRIVATE pushgrasp::regions pushgrasp::planner nlohmann_json::nlohmann_json
+  pushgrasp_warnings)
+target_compile_definitions(capture_bench PRIVATE PUSHGRASP_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+
+# Benchmarks run once in the test suite (quick mode) so they cannot rot; region_bench's smoke run
+# also fails if the exact test ever accepts a case that crosses the goal region's boundary. Not in
+# the sanitizer build: there they take minutes, and their code paths are the library's, which the
+# other tests already cover under the sanitizers.
 if(PUSHGRASP_BUILD_TESTS AND NOT PUSHGRASP_SANITIZE)
   add_test(NAME region_bench_smoke COMMAND region_bench --quick)
+  add_test(NAME capture_bench_smoke COMMAND capture_bench --quick)
 endif()

@@ -17,4 +17,6 @@ add_library(pushgrasp_regions
   sweep_capture.cpp
 )
 add_library(pushgrasp::regions ALIAS pushgrasp_regions)
-target_link_libraries(pushgrasp_regions PUBLIC pushgrasp::geometry PRIVATE pushgrasp_warnings)
+# TBB: box capture traces its lateral samples in parallel (box_capture.cpp only; no TBB in headers).
+find_package(TBB REQUIRED)
+target_link_libraries(pushgrasp_regions PUBLIC pushgrasp::geometry PRIVATE TBB::tbb pushgrasp_warnings)

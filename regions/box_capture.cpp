@@ -4,9 +4,11 @@
 #include <cmath>
 #include <functional>
 #include <limits>
-#include <list>
 #include <stdexcept>
 #include <string>
+
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_invoke.h>
 
 namespace pushgrasp::regions {
 
@@ -61,6 +63,7 @@ double BoxCapture::CaptureLine(double x, double theta) const {
   SimulationOptions sim = options_.simulation;
   sim.record_trajectory = false;
   sim.max_travel = far + options_.max_travel_after_contact;
+  sim.max_travel_after_contact = options_.max_travel_after_contact;
   double worst = INFINITY;
   for (const PushParameters& params : extremes_) {
     const SimulationResult r = SimulatePush(shape_, {0, x, far, theta}, profile_, params, sim);
@@ -73,67 +76,79 @@ double BoxCapture::CaptureLine(double x, double theta) const {
   return worst;
 }
 
-CaptureTrace BoxCapture::Trace(const ThetaInterval& theta) const {
-  CaptureTrace trace;
-  trace.theta = theta;
-  // The worst T over the slice's orientations at lateral offset x: both ends and the middle,
-  // and the halves again wherever the middle dips below its ends by more than half the y
-  // tolerance (a T smooth in theta between samples is then caught by its ends), down to the
-  // theta resolution.
-  auto line = [&](double x) {
-    int lines = 0;
-    auto at = [&](double theta_k) {
-      ++lines;
-      return CaptureLine(x, theta_k);
-    };
-    std::function<double(double, double, double, double)> worst_between = [&](double lo, double hi, double t_lo,
-                                                                             double t_hi) {
-      const double ends = std::min(t_lo, t_hi);
-      if (ends == kNever) return kNever;
-      const double mid = (lo + hi) / 2, t_mid = at(mid);
-      if (t_mid == kNever) return kNever;
-      if (t_mid >= ends - options_.y_tolerance / 2 || hi - lo <= options_.theta_resolution) {
-        return std::min(ends, t_mid);
-      }
-      return std::min(worst_between(lo, mid, t_lo, t_mid), worst_between(mid, hi, t_mid, t_hi));
-    };
-    // A uniform grid at theta_step first: T jumps where the contact sequence changes, and a
-    // dip narrower than the grid could hide between samples that agree.
-    const int cells = std::max(1, static_cast<int>(std::ceil(theta.Width() / options_.theta_step - 1e-9)));
-    double worst = INFINITY, previous = at(theta.lo);
-    for (int k = 1; k <= cells && worst > kNever; ++k) {
-      const double lo = theta.lo + theta.Width() * (k - 1) / cells, hi = theta.lo + theta.Width() * k / cells;
-      const double next = previous == kNever ? kNever : at(hi);
-      worst = std::min(worst, worst_between(lo, hi, previous, next));
-      previous = next;
-    }
-    trace.simulations += lines * static_cast<int>(extremes_.size());
-    return worst;
+BoxCapture::SliceLine BoxCapture::WorstOverSlice(double x, const ThetaInterval& theta) const {
+  // Both ends and the middle of each theta cell, and the halves again wherever the middle dips
+  // below its ends by more than half the y tolerance (a T smooth in theta between samples is
+  // then caught by its ends), down to the theta resolution.
+  SliceLine result;
+  auto at = [&](double theta_k) {
+    ++result.lines;
+    return CaptureLine(x, theta_k);
   };
+  std::function<double(double, double, double, double)> worst_between = [&](double lo, double hi, double t_lo,
+                                                                           double t_hi) {
+    const double ends = std::min(t_lo, t_hi);
+    if (ends == kNever) return kNever;
+    const double mid = (lo + hi) / 2, t_mid = at(mid);
+    if (t_mid == kNever) return kNever;
+    if (t_mid >= ends - options_.y_tolerance / 2 || hi - lo <= options_.theta_resolution) {
+      return std::min(ends, t_mid);
+    }
+    return std::min(worst_between(lo, mid, t_lo, t_mid), worst_between(mid, hi, t_mid, t_hi));
+  };
+  // A uniform grid at theta_step first: T jumps where the contact sequence changes, and a dip
+  // narrower than the grid could hide between samples that agree.
+  const int cells = std::max(1, static_cast<int>(std::ceil(theta.Width() / options_.theta_step - 1e-9)));
+  double worst = INFINITY, previous = at(theta.lo);
+  for (int k = 1; k <= cells && worst > kNever; ++k) {
+    const double lo = theta.lo + theta.Width() * (k - 1) / cells, hi = theta.lo + theta.Width() * k / cells;
+    const double next = previous == kNever ? kNever : at(hi);
+    worst = std::min(worst, worst_between(lo, hi, previous, next));
+    previous = next;
+  }
+  result.top = worst;
+  return result;
+}
+
+std::vector<BoxCapture::Sample> BoxCapture::Refine(const Sample& a, const Sample& b, const ThetaInterval& theta) const {
+  const bool captured_a = a.line.top > kNever, captured_b = b.line.top > kNever;
+  const bool split = (captured_a != captured_b || (captured_a && std::abs(a.line.top - b.line.top) > options_.y_tolerance)) &&
+                     b.x - a.x > options_.x_resolution;
+  if (!split) return {};
+  const double x = (a.x + b.x) / 2;
+  const Sample mid{x, WorstOverSlice(x, theta)};
+  std::vector<Sample> left, right;
+  tbb::parallel_invoke([&] { left = Refine(a, mid, theta); }, [&] { right = Refine(mid, b, theta); });
+  left.push_back(mid);
+  left.insert(left.end(), right.begin(), right.end());
+  return left;
+}
+
+CaptureTrace BoxCapture::Trace(const ThetaInterval& theta) const {
+  // Lateral samples are independent, and whether an interval is bisected depends on its ends
+  // only: the grid and then every interval's bisection run in parallel, and give the samples
+  // and values of a serial left-to-right run.
   // Only centres within reach of the fingers' inner sides can end between them.
   const double reach = aperture_ / 2 + hand_.finger_radius + shape_.BoundingRadius();
   const int cells = static_cast<int>(std::ceil(2 * reach / options_.x_grid));
-  std::list<std::pair<double, double>> samples;
-  for (int i = 0; i <= cells; ++i) {
+  std::vector<Sample> grid(static_cast<std::size_t>(cells) + 1);
+  tbb::parallel_for(0, cells + 1, [&](int i) {
     const double x = -reach + 2 * reach * i / cells;
-    samples.emplace_back(x, line(x));
-  }
+    grid[static_cast<std::size_t>(i)] = {x, WorstOverSlice(x, theta)};
+  });
   // Bisect where the outcome changes or T varies by more than the y tolerance.
-  for (auto it = samples.begin(); std::next(it) != samples.end();) {
-    const auto next = std::next(it);
-    const bool a = it->second > kNever, b = next->second > kNever;
-    const bool refine = (a != b || (a && std::abs(it->second - next->second) > options_.y_tolerance)) &&
-                        next->first - it->first > options_.x_resolution;
-    if (!refine) {
-      ++it;
-      continue;
-    }
-    const double mid = (it->first + next->first) / 2;
-    samples.insert(next, {mid, line(mid)});
-  }
-  for (const auto& [x, t] : samples) {
-    trace.x.push_back(x);
-    trace.top.push_back(t);
+  std::vector<std::vector<Sample>> inside(grid.size() - 1);
+  tbb::parallel_for(std::size_t{0}, inside.size(), [&](std::size_t i) { inside[i] = Refine(grid[i], grid[i + 1], theta); });
+  CaptureTrace trace;
+  trace.theta = theta;
+  auto add = [&](const Sample& sample) {
+    trace.x.push_back(sample.x);
+    trace.top.push_back(sample.line.top);
+    trace.simulations += sample.line.lines * static_cast<int>(extremes_.size());
+  };
+  for (std::size_t i = 0; i < grid.size(); ++i) {
+    add(grid[i]);
+    if (i < inside.size()) std::for_each(inside[i].begin(), inside[i].end(), add);
   }
   return trace;
 }

@@ -22,7 +22,12 @@
 ///  - the bottom is exact: poses whose footprint, swept over the slice, lies in front of the
 ///    hand (the hand's C-obstacle swept towards -y, removed with exact polygon operations).
 /// The result is an inner bound up to the stated tolerance (sampling in x and theta, simulator
-/// error), which the soundness test checks by simulating 10,000 poses inside it.
+/// error), which the soundness test checks by simulating 10,000 poses inside it with fixed
+/// 0.1 mm steps (the tracer's own simulations take adaptive steps, BoxCaptureOptions).
+///
+/// Cost: nearly all of it is simulation, about 40 orientations x 4 extremes per lateral sample
+/// and 100 to 300 lateral samples per 10 degree slice, 0.1 to 0.5 ms each; lateral samples run
+/// in parallel.
 
 #include <vector>
 
@@ -39,7 +44,10 @@ struct BoxCaptureOptions {
   double x_grid = 0.01;           ///< initial spacing of lateral samples (m)
   double x_resolution = 1e-4;     ///< bisection stops at this spacing (m)
   double y_tolerance = 1e-3;      ///< bisect while neighbouring T differ by more (m)
-  SimulationOptions simulation;   ///< step, contact tolerance; max_travel is set per trace
+  /// Step, contact tolerance, adaptive steps (on by default: about 6x fewer steps than fixed
+  /// 0.1 mm steps for the same accuracy, see push_simulator_test.cpp); max_travel and
+  /// max_travel_after_contact are set per trace.
+  SimulationOptions simulation = {.max_step = 5e-3, .step_error = 1e-8};
   double max_travel_after_contact = 0.3;  ///< d* beyond this counts as never captured (m)
 };
 
@@ -63,7 +71,9 @@ class BoxCapture {
   /// escapes, jams or needs more than max_travel_after_contact).
   double CaptureLine(double x, double theta) const;
 
-  /// Traces T over a slice (see the file comment).
+  /// Traces T over a slice (see the file comment). Lateral samples are simulated in parallel
+  /// (TBB, on all cores): the grid, then each interval's bisection; the result is that of a
+  /// serial trace.
   CaptureTrace Trace(const ThetaInterval& theta) const;
 
   /// The inner polygon of C(a, d) on the slice of `trace`: front region ∩ staircase under
@@ -78,6 +88,19 @@ class BoxCapture {
   double SimulationMargin() const;
 
  private:
+  struct SliceLine {
+    double top = 0;  ///< worst T over the slice's theta samples (-infinity if one is not captured)
+    int lines = 0;   ///< capture lines simulated for it
+  };
+  /// The worst T at lateral offset x over the orientations of `theta` (see the file comment).
+  SliceLine WorstOverSlice(double x, const ThetaInterval& theta) const;
+  struct Sample {
+    double x = 0;
+    SliceLine line;
+  };
+  /// The samples the bisection of [a.x, b.x] adds, in increasing x (both halves in parallel).
+  std::vector<Sample> Refine(const Sample& a, const Sample& b, const ThetaInterval& theta) const;
+
   ObjectShape shape_;
   HandGeometry hand_;
   double aperture_;

@@ -27,6 +27,12 @@ constexpr double kRigidTolerance = 1e-10;
 constexpr double kRecedingRate = -1e-9;
 /// Largest rotation per step (rad): a small c spins the object fast, and the step shrinks.
 constexpr double kMaxTurnPerStep = 0.02;
+/// Vertex normal cones are widened by this (rad), so that a face within it of flush with a pusher
+/// segment has a feature pair at both ends. An adaptive step turns by at most this much, so that
+/// a face cannot turn past flush between two steps without that second pair being seen.
+constexpr double kConeSlack = 0.01;
+/// Most times an adaptive step is shortened and retried.
+constexpr int kMaxStepAttempts = 8;
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 /// Contact modes as 2-bit codes; a mode assignment packs one code per contact.
@@ -189,10 +195,19 @@ bool SolveMode(std::span<const SolverContact> contacts, std::uint32_t assignment
   const Vector3d inv_m(1, 1, inv_c2);
   const Generators inv_m_g = inv_m.asDiagonal() * g;
   const SquareMatrix a = rows * inv_m_g;
-  Eigen::CompleteOrthogonalDecomposition<SquareMatrix> cod;
-  cod.setThreshold(1e-10);
-  cod.compute(a);
-  const SmallVector alpha = cod.solve(b);
+  SmallVector alpha;
+  bool full_rank;
+  if (m == 1 && a(0, 0) != 0) {
+    // One unknown (most steps: a sliding contact): what the decomposition computes for it.
+    alpha = SmallVector::Constant(1, b(0) / a(0, 0));
+    full_rank = true;
+  } else {
+    Eigen::CompleteOrthogonalDecomposition<SquareMatrix> cod;
+    cod.setThreshold(1e-10);
+    cod.compute(a);
+    alpha = cod.solve(b);
+    full_rank = cod.rank() == m;
+  }
   if (!((a * alpha - b).cwiseAbs().maxCoeff() <= kSolveTolerance * std::max(1.0, b.cwiseAbs().maxCoeff()))) {
     return false;
   }
@@ -213,7 +228,7 @@ bool SolveMode(std::span<const SolverContact> contacts, std::uint32_t assignment
       default: break;
     }
   }
-  if (cod.rank() == m) {
+  if (full_rank) {
     const double scale = alpha.cwiseAbs().maxCoeff();
     for (int j = 0; j < m; ++j) {
       if (!NonNegative(alpha(j), scale)) return false;
@@ -294,6 +309,7 @@ Body MakeBody(const RoundedPolygon& footprint, const Vec2& cof) {
 struct PartData {
   Vector2d a, b;
   Vector2d line_normal;  ///< unit normal of a non-degenerate segment
+  Vector2d direction;    ///< unit (b - a) of a non-degenerate segment
   double length_squared;
   double radius;
   bool palm;
@@ -314,7 +330,8 @@ std::vector<PartData> MakeParts(const PusherProfile& pusher) {
     }
     const Vector2d ab = s.b - s.a;
     const double len2 = ab.squaredNorm();
-    parts.push_back({s.a, s.b, len2 > 0 ? Vector2d(Perp(ab) / std::sqrt(len2)) : Vector2d::Zero(), len2, s.radius,
+    parts.push_back({s.a, s.b, len2 > 0 ? Vector2d(Perp(ab) / std::sqrt(len2)) : Vector2d::Zero(),
+                     len2 > 0 ? Vector2d(ab / std::sqrt(len2)) : Vector2d::Zero(), len2, s.radius,
                      s.part == RoundedSegment::Part::kPalm});
   }
   return parts;
@@ -333,10 +350,11 @@ struct Placed {
   Vector2d ToObject(const Vector2d& p) const { return VectorToObject(p - origin); }
 };
 
-Placed Place(const Body& body, const SimulatedPose& pose) {
+/// The object at `pose`, given cos_t = cos(pose.theta) and sin_t = sin(pose.theta).
+Placed Place(const Body& body, const SimulatedPose& pose, double cos_t, double sin_t) {
   Placed placed;
-  placed.cos_t = std::cos(pose.theta);
-  placed.sin_t = std::sin(pose.theta);
+  placed.cos_t = cos_t;
+  placed.sin_t = sin_t;
   placed.origin = Vector2d(pose.x, pose.y);
   placed.centre = Vector2d::Zero();
   for (int i = 0; i < body.n; ++i) {
@@ -353,6 +371,10 @@ Placed Place(const Body& body, const SimulatedPose& pose) {
     }
   }
   return placed;
+}
+
+Placed Place(const Body& body, const SimulatedPose& pose) {
+  return Place(body, pose, std::cos(pose.theta), std::sin(pose.theta));
 }
 
 /// A feature pair (object vertex vs pusher segment, or pusher segment end vs object edge).
@@ -372,7 +394,6 @@ int FeatureKey(int part, int kind, int index, int end) {
 /// normals of its two edges), widened by kConeSlack radians so that a face within the contact
 /// tolerance of flush still touches at both ends.
 bool InVertexNormalCone(const Body& body, const Placed& placed, int i, const Vector2d& d) {
-  constexpr double kConeSlack = 0.01;
   const Vector2d& before = placed.outward[static_cast<std::size_t>((i + body.n - 1) % body.n)];
   const Vector2d& after = placed.outward[static_cast<std::size_t>(i)];
   const double slack = std::sin(kConeSlack);
@@ -386,66 +407,125 @@ bool InVertexNormalCone(const Body& body, const Placed& placed, int i, const Vec
 /// inward normal; an end inside the polygon only against its least penetrated edge). For
 /// disjoint cores the smallest gap per part is the exact distance between the rounded shapes.
 template <class Visit>
-void ForEachFeature(const Body& body, const Placed& placed, std::span<const PartData> parts, Visit&& visit) {
+void ForEachPartFeature(const Body& body, const Placed& placed, const PartData& part, int j, Visit&& visit) {
   const int n = body.n;
-  for (int j = 0; j < static_cast<int>(parts.size()); ++j) {
-    const PartData& part = parts[static_cast<std::size_t>(j)];
-    const double rounding = part.radius + body.radius;
-    const Vector2d ab = part.b - part.a;
-    for (int i = 0; i < n; ++i) {
-      const Vector2d& p = placed.v[static_cast<std::size_t>(i)];
-      const double u = part.length_squared > 0 ? std::clamp((p - part.a).dot(ab) / part.length_squared, 0.0, 1.0) : 0.0;
-      const Vector2d q = part.a + u * ab;
-      Vector2d normal;
-      double gap;
-      if (u > 0 && u < 1) {
-        if (n == 1) {
-          normal = (p - q).dot(part.line_normal) >= 0 ? part.line_normal : Vector2d(-part.line_normal);
-        } else if (InVertexNormalCone(body, placed, i, -part.line_normal)) {
-          normal = part.line_normal;
-        } else if (InVertexNormalCone(body, placed, i, part.line_normal)) {
-          normal = -part.line_normal;
-        } else {
-          continue;  // the segment can touch this vertex only at its ends
-        }
-        gap = (p - q).dot(normal);
-        if (gap < -body.penetration_window) continue;
+  const double rounding = part.radius + body.radius;
+  const Vector2d ab = part.b - part.a;
+  for (int i = 0; i < n; ++i) {
+    const Vector2d& p = placed.v[static_cast<std::size_t>(i)];
+    const double u = part.length_squared > 0 ? std::clamp((p - part.a).dot(ab) / part.length_squared, 0.0, 1.0) : 0.0;
+    const Vector2d q = part.a + u * ab;
+    Vector2d normal;
+    double gap;
+    if (u > 0 && u < 1) {
+      if (n == 1) {
+        normal = (p - q).dot(part.line_normal) >= 0 ? part.line_normal : Vector2d(-part.line_normal);
+      } else if (InVertexNormalCone(body, placed, i, -part.line_normal)) {
+        normal = part.line_normal;
+      } else if (InVertexNormalCone(body, placed, i, part.line_normal)) {
+        normal = -part.line_normal;
       } else {
-        Vector2d delta = p - q;
-        gap = delta.norm();
-        if (gap == 0) {
-          delta = placed.centre - q;
-          if (delta.norm() == 0) continue;
-        }
-        normal = delta.normalized();
-        if (n > 1 && !InVertexNormalCone(body, placed, i, -normal)) continue;  // an edge is nearer
+        continue;  // the segment can touch this vertex only at its ends
       }
-      visit(Feature{FeatureKey(j, 0, i, 0), j, gap - rounding, normal, p});
+      gap = (p - q).dot(normal);
+      if (gap < -body.penetration_window) continue;
+    } else {
+      Vector2d delta = p - q;
+      gap = delta.norm();
+      if (gap == 0) {
+        delta = placed.centre - q;
+        if (delta.norm() == 0) continue;
+      }
+      normal = delta.normalized();
+      if (n > 1 && !InVertexNormalCone(body, placed, i, -normal)) continue;  // an edge is nearer
     }
-    if (n < 3) continue;
-    for (int e = 0; e < (part.length_squared > 0 ? 2 : 1); ++e) {
-      const Vector2d& point = e == 0 ? part.a : part.b;
-      std::array<double, kMaxSimulatedVertices> side;
-      bool inside = true;
-      int least = 0;
-      for (int i = 0; i < n; ++i) {
-        const auto k = static_cast<std::size_t>(i);
-        side[k] = (point - placed.v[k]).dot(placed.outward[k]);
-        inside = inside && side[k] <= 0;
-        if (side[k] > side[static_cast<std::size_t>(least)]) least = i;
-      }
-      for (int i = 0; i < n; ++i) {
-        const auto k = static_cast<std::size_t>(i);
-        if (inside ? (i != least || side[k] < -body.penetration_window) : side[k] < 0) continue;
-        const Vector2d& p0 = placed.v[k];
-        const Vector2d edge = placed.v[static_cast<std::size_t>((i + 1) % n)] - p0;
-        const double u = (point - p0).dot(edge) / edge.squaredNorm();
-        if (!(u > 0 && u < 1)) continue;
-        visit(Feature{FeatureKey(j, 1, i, e), j, side[k] - rounding, Vector2d(-placed.outward[k]), p0 + u * edge});
-      }
+    visit(Feature{FeatureKey(j, 0, i, 0), j, gap - rounding, normal, p});
+  }
+  if (n < 3) return;
+  for (int e = 0; e < (part.length_squared > 0 ? 2 : 1); ++e) {
+    const Vector2d& point = e == 0 ? part.a : part.b;
+    std::array<double, kMaxSimulatedVertices> side;
+    bool inside = true;
+    int least = 0;
+    for (int i = 0; i < n; ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      side[k] = (point - placed.v[k]).dot(placed.outward[k]);
+      inside = inside && side[k] <= 0;
+      if (side[k] > side[static_cast<std::size_t>(least)]) least = i;
+    }
+    for (int i = 0; i < n; ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      if (inside ? (i != least || side[k] < -body.penetration_window) : side[k] < 0) continue;
+      const Vector2d& p0 = placed.v[k];
+      const Vector2d edge = placed.v[static_cast<std::size_t>((i + 1) % n)] - p0;
+      const double u = (point - p0).dot(edge) / edge.squaredNorm();
+      if (!(u > 0 && u < 1)) continue;
+      visit(Feature{FeatureKey(j, 1, i, e), j, side[k] - rounding, Vector2d(-placed.outward[k]), p0 + u * edge});
     }
   }
 }
+
+/// ForEachPartFeature over every part.
+template <class Visit>
+void ForEachFeature(const Body& body, const Placed& placed, std::span<const PartData> parts, Visit&& visit) {
+  for (int j = 0; j < static_cast<int>(parts.size()); ++j) {
+    ForEachPartFeature(body, placed, parts[static_cast<std::size_t>(j)], j, visit);
+  }
+}
+
+/// A lower bound on the gap of every feature pair between the object and `part`: the
+/// separation of their projections on the part's normal and direction (on x and y for a point
+/// part), less the roundings. Where it is positive the cores are disjoint, so no pair of the
+/// part penetrates and each pair's gap is at least the distance between the cores.
+double GapLowerBound(const Body& body, const Placed& placed, const PartData& part) {
+  double separation = -kInfinity;
+  auto axis = [&](const Vector2d& d) {
+    double lo = kInfinity, hi = -kInfinity;
+    for (int i = 0; i < body.n; ++i) {
+      const double x = placed.v[static_cast<std::size_t>(i)].dot(d);
+      lo = std::min(lo, x);
+      hi = std::max(hi, x);
+    }
+    const double a = part.a.dot(d), b = part.b.dot(d);
+    separation = std::max(separation, std::max(std::min(a, b) - hi, lo - std::max(a, b)));
+  };
+  if (part.length_squared > 0) {
+    axis(part.line_normal);
+    axis(part.direction);
+  } else {
+    axis(Vector2d(1, 0));
+    axis(Vector2d(0, 1));
+  }
+  return separation - body.radius - part.radius;
+}
+
+/// The feature pairs at one placement, in ForEachFeature's order, collected once per pose and
+/// shared by the contact search, the event-limited step and the penetration projection. Parts
+/// whose GapLowerBound exceeds the contact tolerance are left out (they touch nothing and
+/// penetrate nothing) with that bound, for EventLimitedStep to add where they could matter.
+struct FeatureList {
+  // Capacities reserved for the most pairs and parts: no allocation per step.
+  std::vector<Feature> features;
+  std::vector<std::pair<int, double>> culled;  // part, lower bound on its gaps
+
+  void Reserve(const Body& body, std::size_t parts) {
+    features.reserve(parts * static_cast<std::size_t>(body.n + 2));
+    culled.reserve(parts);
+  }
+  void Collect(const Body& body, const Placed& placed, std::span<const PartData> parts, double tolerance) {
+    features.clear();
+    culled.clear();
+    for (int j = 0; j < static_cast<int>(parts.size()); ++j) {
+      const PartData& part = parts[static_cast<std::size_t>(j)];
+      const double bound = GapLowerBound(body, placed, part);
+      if (bound > tolerance) {
+        culled.emplace_back(j, bound);
+        continue;
+      }
+      ForEachPartFeature(body, placed, part, j, [&](const Feature& f) { features.push_back(f); });
+    }
+  }
+};
 
 /// How deep the object's core polygon and a part's core segment overlap (separating-axis
 /// depth); <= 0 when they are disjoint. Polygons only (n >= 3).
@@ -474,15 +554,16 @@ struct ContactSet {
   bool touches_palm = false;
 };
 
-ContactSet FindContacts(const Body& body, const Placed& placed, std::span<const PartData> parts, double tolerance) {
+ContactSet FindContacts(const Body& body, const FeatureList& features, std::span<const PartData> parts,
+                        double tolerance) {
   std::array<Feature, kMaxRawContacts> raw;
   int n_raw = 0;
   ContactSet set;
-  ForEachFeature(body, placed, parts, [&](const Feature& f) {
-    if (f.gap > tolerance) return;
+  for (const Feature& f : features.features) {
+    if (f.gap > tolerance) continue;
     if (parts[static_cast<std::size_t>(f.part)].palm) set.touches_palm = true;
     if (n_raw < kMaxRawContacts) raw[static_cast<std::size_t>(n_raw++)] = f;
-  });
+  }
   // The object and one part are convex, so they touch at a point or along a segment: each part
   // contributes its closest feature pair, or the two ends of a line contact (the pairs whose
   // normals are parallel to the closest one's, if they spread along it). Other pairs within the
@@ -615,8 +696,9 @@ std::optional<ContactSet> ContinuedContacts(const ContactSet& mid, const Contact
 
 /// The pose after push travel ds under the constant twist v (about the COF, object frame): the
 /// exact SE(2) exponential in the world, then the pusher's displacement (0, ds) taken off.
-SimulatedPose Advance(const Body& body, const SimulatedPose& pose, const Twist& v, double ds) {
-  const double c = std::cos(pose.theta), s = std::sin(pose.theta);
+/// c, s are cos and sin of pose.theta; *c_end, *s_end receive those of the result's theta.
+SimulatedPose Advance(const Body& body, const SimulatedPose& pose, double c, double s, const Twist& v, double ds,
+                      double* c_end, double* s_end) {
   const double phi = v.z() * ds;
   double sinc, cosc;  // sin(phi) / phi and (1 - cos(phi)) / phi
   if (std::abs(phi) < 1e-4) {
@@ -630,6 +712,8 @@ SimulatedPose Advance(const Body& body, const SimulatedPose& pose, const Twist& 
   const Vector2d cof_p = Vector2d(pose.x, pose.y) + Vector2d(c * body.cof.x() - s * body.cof.y(), s * body.cof.x() + c * body.cof.y()) +
                          Vector2d(c * step_body.x() - s * step_body.y(), s * step_body.x() + c * step_body.y() - ds);
   const double theta = pose.theta + phi, c1 = std::cos(theta), s1 = std::sin(theta);
+  *c_end = c1;
+  *s_end = s1;
   return {pose.travel + ds, cof_p.x() - (c1 * body.cof.x() - s1 * body.cof.y()),
           cof_p.y() - (s1 * body.cof.x() + c1 * body.cof.y()), theta};
 }
@@ -681,27 +765,76 @@ double FreeTravelToContact(const Body& body, std::span<const PartData> parts, Si
 
 /// The largest step (<= ds) before a feature pair that is not in contact would close to half the
 /// tolerance, to first order under the twist v.
-double EventLimitedStep(const Body& body, const Placed& placed, std::span<const PartData> parts, const Twist& v,
-                        double tolerance, double ds) {
-  ForEachFeature(body, placed, parts, [&](const Feature& f) {
+///
+/// With `arrival_step` > 0 (adaptive steps) the pair arrives instead where fixed steps of that
+/// length would first find it in contact on average, arrival_step / 2 of travel inside the
+/// tolerance (but at most half of it): a slowly closing gap then enters contact at the same
+/// travel whatever the step.
+///
+/// The pairs of a part `features` left out are added to it where that part could arrive
+/// within ds (its gap bound over a bound on the speed of the object's points).
+double EventLimitedStep(const Body& body, const Placed& placed, std::span<const PartData> parts, FeatureList* features,
+                        const Twist& v, double tolerance, double ds, double arrival_step = 0) {
+  auto limit = [&](const Feature& f) {
     if (f.gap <= tolerance) return;
     const Vector2d r = placed.ToObject(f.core) - body.cof;
     const Vector2d velocity = placed.VectorToPusher(PointVelocity(v, r)) - Vector2d(0, 1);
     const double closing = -f.normal.dot(velocity);
-    if (closing > 0) ds = std::min(ds, (f.gap - tolerance / 2) / closing);
-  });
+    if (!(closing > 0)) return;
+    const double target = arrival_step > 0 ? tolerance - std::min(tolerance / 2, closing * arrival_step / 2) : tolerance / 2;
+    ds = std::min(ds, (f.gap - target) / closing);
+  };
+  for (const Feature& f : features->features) limit(f);
+  const double speed = v.head<2>().norm() + std::abs(v.z()) * body.bounding_radius + 1;
+  for (std::size_t c = 0; c < features->culled.size();) {
+    const auto [j, bound] = features->culled[c];
+    if ((bound - tolerance) / speed >= ds) {
+      ++c;
+      continue;
+    }
+    ForEachPartFeature(body, placed, parts[static_cast<std::size_t>(j)], j, [&](const Feature& f) {
+      limit(f);
+      features->features.push_back(f);
+    });
+    features->culled.erase(features->culled.begin() + static_cast<std::ptrdiff_t>(c));
+  }
   return ds;
 }
 
+/// The step (<= ds) at which, interpolating linearly between the step's start and `end`, the
+/// first feature pair that was not in contact at the start and penetrates at the end would have
+/// arrived as in EventLimitedStep; ds if there is none (see also the halving below).
+double ArrivalLimitedStep(const FeatureList& start, const FeatureList& end, double tolerance, double ds,
+                          double arrival_step) {
+  double limited = ds;
+  for (const Feature& f : end.features) {
+    if (!(f.gap < 0)) continue;
+    bool seen = false;
+    for (const Feature& g : start.features) {
+      if (g.key != f.key) continue;
+      if (g.gap > tolerance) {
+        const double closing = (g.gap - f.gap) / ds;
+        const double target = tolerance - std::min(tolerance / 2, closing * arrival_step / 2);
+        limited = std::min(limited, (g.gap - target) / closing);
+      }
+      seen = true;
+      break;
+    }
+    // A pair that had no feature at the start (a face turning flush) and penetrates deeper
+    // than the tolerance: halve the step.
+    if (!seen && f.gap < -tolerance) limited = std::min(limited, ds / 2);
+  }
+  return limited;
+}
+
 /// Translates the object out of every penetrating feature pair along its normal
-/// (Gauss-Seidel over the pairs).
-void ProjectOutPenetration(const Body& body, std::span<const PartData> parts, SimulatedPose* pose) {
-  const Placed placed = Place(body, *pose);
+/// (Gauss-Seidel over the pairs); `features` are the pose's. Returns whether the pose moved.
+bool ProjectOutPenetration(const FeatureList& features, SimulatedPose* pose) {
   std::array<Feature, kMaxRawContacts> deep;
   int count = 0;
-  ForEachFeature(body, placed, parts, [&](const Feature& f) {
+  for (const Feature& f : features.features) {
     if (f.gap < 0 && count < kMaxRawContacts) deep[static_cast<std::size_t>(count++)] = f;
-  });
+  }
   Vector2d shift = Vector2d::Zero();
   for (int pass = 0; pass < 4; ++pass) {
     bool moved = false;
@@ -717,6 +850,7 @@ void ProjectOutPenetration(const Body& body, std::span<const PartData> parts, Si
   }
   pose->x += shift.x();
   pose->y += shift.y();
+  return shift.x() != 0 || shift.y() != 0;
 }
 
 bool InCaptureStrip(const Body& body, const Placed& placed, const PusherProfile& pusher, double tolerance) {
@@ -805,6 +939,17 @@ void SimulationOptions::Validate() const {
   }
   if (!(std::isfinite(max_travel) && max_travel >= 0)) {
     throw std::invalid_argument("SimulationOptions: max_travel must be finite and >= 0, got " + Show(max_travel));
+  }
+  if (!(std::isfinite(max_step) && (max_step == 0 || max_step >= step))) {
+    throw std::invalid_argument("SimulationOptions: max_step must be 0 (fixed steps) or finite and >= step " +
+                                Show(step) + ", got " + Show(max_step));
+  }
+  if (!(std::isfinite(step_error) && step_error > 0)) {
+    throw std::invalid_argument("SimulationOptions: step_error must be finite and > 0, got " + Show(step_error));
+  }
+  if (!(max_travel_after_contact >= 0)) {
+    throw std::invalid_argument("SimulationOptions: max_travel_after_contact must be >= 0, got " +
+                                Show(max_travel_after_contact));
   }
 }
 
@@ -919,11 +1064,37 @@ SimulationResult SimulatePush(const RoundedPolygon& footprint, const SimulatedPo
   ContactSet previous;
   std::uint32_t previous_assignment = 0;
   std::array<SolverContact, kMaxSimulatedContacts> solver_contacts;
+  // The pose's placement and feature pairs, kept from the end of the previous step while the
+  // pose has not changed since (its penetration projection did not move it).
+  double cos_t = std::cos(pose.theta), sin_t = std::sin(pose.theta);
+  Placed placed;
+  FeatureList features, features_mid, features_end;
+  Placed placed_end;
+  features.Reserve(body, parts.size());
+  features_mid.Reserve(body, parts.size());
+  features_end.Reserve(body, parts.size());
+  bool placed_current = false;
+  const bool adaptive = options.max_step > options.step;
+  const double radius2 = body.bounding_radius * body.bounding_radius;
+  double h = options.step;  // the next step's length before limits
+  struct {
+    bool valid = false;  // a step in contact whose midpoint kept its contacts
+    double ds = 0;
+    Twist v = Twist::Zero(), v_mid = Twist::Zero();
+  } last;
+  auto place = [&] {
+    placed = Place(body, pose, cos_t, sin_t);
+    features.Collect(body, placed, parts, tolerance);
+  };
+  // Projects the (just placed) pose out of penetration; its placement stays valid unless it moved.
+  auto project = [&] { placed_current = !ProjectOutPenetration(features, &pose); };
   while (true) {
-    const Placed placed = Place(body, pose);
-    const ContactSet contacts = FindContacts(body, placed, parts, tolerance);
+    if (!placed_current) place();
+    placed_current = false;
+    const ContactSet contacts = FindContacts(body, features, parts, tolerance);
     if (contacts.count == 0) {
       previous.count = 0;
+      last.valid = false;
       if (const auto outcome = skip_free_travel()) return finish(*outcome);
       continue;
     }
@@ -938,10 +1109,12 @@ SimulationResult SimulatePush(const RoundedPolygon& footprint, const SimulatedPo
 
     if (solved->assignment == (1u << (2 * contacts.count)) - 1) {
       // Every contact separates: the object rests in the world until the pusher reaches it again.
+      last.valid = false;
       const double free = FreeTravelToContact(body, parts, pose, tolerance, travel_end - pose.travel);
       if (free == kInfinity) return finish(PushOutcome::kEscaped);
       free_move(std::min(free > 0 ? free : options.step, travel_end - pose.travel));
-      ProjectOutPenetration(body, parts, &pose);
+      place();
+      project();
       if (travel_end - pose.travel <= 1e-12 * (1 + std::abs(travel_end))) {
         pose.travel = travel_end;
         return finish(PushOutcome::kMaxTravel);
@@ -964,25 +1137,76 @@ SimulationResult SimulatePush(const RoundedPolygon& footprint, const SimulatedPo
       return finish(PushOutcome::kMaxTravel);
     }
 
-    double ds = std::min(options.step, travel_end - pose.travel);
+    if (pose.travel - result.first_contact_travel > options.max_travel_after_contact) return finish(PushOutcome::kMaxTravel);
+
+    if (adaptive) {
+      // The trapezoid rule over the previous step (its start twist and this one) against the
+      // midpoint rule it took: both third-order locally, so their difference sizes its error.
+      if (last.valid) {
+        const Twist d = 0.5 * (last.v + v) - last.v_mid;
+        const double error = last.ds * std::sqrt(d.x() * d.x() + d.y() * d.y() + d.z() * d.z() * radius2);
+        const double grown = error == 0 ? 2 * h : std::min(2 * h, last.ds * 0.9 * std::cbrt(options.step_error / error));
+        h = std::clamp(grown, options.step, options.max_step);
+      } else {
+        h = options.step;
+      }
+    }
+    double ds = std::min(h, travel_end - pose.travel);
     if (std::abs(v.z()) * ds > kMaxTurnPerStep) ds = kMaxTurnPerStep / std::abs(v.z());
-    ds = EventLimitedStep(body, placed, parts, v, tolerance, ds);
+    ds = EventLimitedStep(body, placed, parts, &features, v, tolerance, ds, adaptive ? options.step : 0);
     // Midpoint rule: the twist re-solved half a step ahead with the step's own contacts drives
-    // the whole step (the start's twist where the midpoint loses a contact).
-    const SimulatedPose mid = Advance(body, pose, v, ds / 2);
+    // the whole step (the start's twist where the midpoint loses a contact). An adaptive step
+    // longer than `step` is shortened and retried where the midpoint loses a contact, turns
+    // too far, or ends past the arrival of a new contact.
     Twist v_mid = v;
-    {
-      const Placed placed_mid = Place(body, mid);
-      if (const auto contacts_mid = ContinuedContacts(FindContacts(body, placed_mid, parts, tolerance), contacts)) {
+    bool mid_solved = false, end_placed = false;
+    double cos_end = 0, sin_end = 0;
+    SimulatedPose end;
+    for (int attempt = 0;; ++attempt) {
+      double cos_mid, sin_mid;
+      const SimulatedPose mid = Advance(body, pose, cos_t, sin_t, v, ds / 2, &cos_mid, &sin_mid);
+      v_mid = v;
+      mid_solved = false;
+      const Placed placed_mid = Place(body, mid, cos_mid, sin_mid);
+      features_mid.Collect(body, placed_mid, parts, tolerance);
+      if (const auto contacts_mid = ContinuedContacts(FindContacts(body, features_mid, parts, tolerance), contacts)) {
         const std::span<const SolverContact> mid_contacts(
             solver_contacts.data(), static_cast<std::size_t>(ToSolverContacts(body, placed_mid, *contacts_mid, solver_contacts)));
         const auto solved_mid = SolveModes(mid_contacts, params.mu, inv_c2,
                                            WarmAssignment(*contacts_mid, mid_contacts, contacts, solved->assignment));
-        if (solved_mid) v_mid = solved_mid->twist;
+        if (solved_mid) {
+          v_mid = solved_mid->twist;
+          mid_solved = true;
+        }
       }
+      end = Advance(body, pose, cos_t, sin_t, v_mid, ds, &cos_end, &sin_end);
+      end_placed = false;
+      if (!adaptive || ds <= options.step || attempt == kMaxStepAttempts) break;
+      double shorter = ds;
+      if (!mid_solved) {
+        shorter = options.step;
+      } else if (std::max(std::abs(v.z()), std::abs(v_mid.z())) * ds > kConeSlack) {
+        shorter = kConeSlack / std::max(std::abs(v.z()), std::abs(v_mid.z()));
+      } else {
+        placed_end = Place(body, end, cos_end, sin_end);
+        features_end.Collect(body, placed_end, parts, tolerance);
+        end_placed = true;
+        shorter = ArrivalLimitedStep(features, features_end, tolerance, ds, options.step);
+      }
+      if (!(shorter < ds)) break;
+      ds = shorter;
     }
-    pose = Advance(body, pose, v_mid, ds);
-    ProjectOutPenetration(body, parts, &pose);
+    last = {mid_solved, ds, v, v_mid};
+    pose = end;
+    cos_t = cos_end;
+    sin_t = sin_end;
+    if (end_placed) {
+      placed = placed_end;
+      std::swap(features, features_end);
+    } else {
+      place();
+    }
+    project();
     ++result.steps;
     record();
   }

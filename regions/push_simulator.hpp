@@ -66,6 +66,16 @@ struct SimulationOptions {
   double contact_tolerance = 2e-5;  ///< feature pairs closer than this are in contact (m), > 0
   double max_travel = 0.5;          ///< push travel after which the simulation stops (m), >= 0
   bool record_trajectory = true;    ///< keep every step's pose in the result
+  /// Adaptive steps (see SimulatePush): up to this long (m) where the twist changes slowly,
+  /// never shorter than `step` but where the fixed-step limits apply; 0 (the default) for fixed
+  /// steps. 0 or finite and >= step.
+  double max_step = 0;
+  /// Adaptive steps: the local error estimate a step aims at (m, the largest difference over
+  /// the object between the midpoint and trapezoid rules), finite and > 0.
+  double step_error = 1e-8;
+  /// Stop (max travel) at the first step that starts more than this travel after the first
+  /// contact (m), >= 0; a simulation stops at most one step later than that.
+  double max_travel_after_contact = std::numeric_limits<double>::infinity();
 
   /// Throws std::invalid_argument naming the field unless all values are finite and in range.
   void Validate() const;
@@ -115,12 +125,23 @@ struct SimulationResult {
 ///   the tolerance at the end of a step, and so that no step turns the object by more than
 ///   0.02 rad. Each step's modes are tried first from the previous step's (continuity where
 ///   several mode assignments are consistent), then in SolveQuasiStaticTwist's order.
+/// - Adaptive steps (max_step > step): after each step the midpoint rule it took is compared
+///   with the trapezoid rule over it (the twists at its start and end, both third order), and
+///   the next step is sized for that difference to be step_error (at most doubling, between
+///   step and max_step; `step` again after free travel or a lost contact). A step longer than
+///   `step` is shortened and retried where its midpoint loses a contact, it turns by more than
+///   0.01 rad (a face could turn flush and past it between two steps unseen), or a feature
+///   pair that was apart ends it penetrating (cut to where it arrives). A pair closing slowly
+///   arrives where fixed steps of `step` would first find it in contact, on average. On box
+///   pushes into the hand this takes about 6x fewer steps than fixed 0.1 mm steps, with capture
+///   travels within 0.02 mm of theirs for 95% of the pushes (push_simulator_test.cpp).
 /// - A face within contact_tolerance of flush counts as flush: a box funnelled onto the palm
 ///   ends up to about contact_tolerance / face length rad off exactly flush.
 /// Throws std::invalid_argument for invalid inputs, a pusher with no parts (or more than 64),
 /// or a start pose penetrating the pusher by more than contact_tolerance.
-/// Cost: about 1 microsecond per step in contact (no heap allocation in the step loop); free
-/// travel costs a few distance evaluations whatever its length.
+/// Cost: about 0.6 microseconds per fixed step in contact, 1 per adaptive step (no heap
+/// allocation in the step loop); free travel costs a few distance evaluations whatever its
+/// length.
 SimulationResult SimulatePush(const RoundedPolygon& footprint, const SimulatedPose& start,
                               const PusherProfile& pusher, const PushParameters& params,
                               const SimulationOptions& options = {});

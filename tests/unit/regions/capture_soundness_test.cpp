@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <iostream>
 #include <random>
@@ -34,6 +35,13 @@ HandGeometry Hand() { return testing::BarrettLikeHand(); }
 int Samples() {
   const char* text = std::getenv("PUSHGRASP_SOUNDNESS_SAMPLES");
   return text ? std::atoi(text) : 10000;
+}
+
+/// How many of the box cases to run (PUSHGRASP_SOUNDNESS_BOX_CASES; default all): each traces a
+/// slice with the simulator, which the sanitizer build cannot afford four times.
+std::size_t BoxCases(std::size_t all) {
+  const char* text = std::getenv("PUSHGRASP_SOUNDNESS_BOX_CASES");
+  return text ? std::min(all, static_cast<std::size_t>(std::max(1, std::atoi(text)))) : all;
 }
 
 struct Pose {
@@ -104,10 +112,11 @@ TEST(CaptureSoundnessTest, BoxPosesInsideAreCapturedAtEveryExtreme) {
   const ObjectShape box = ObjectShape::Box(0.10, 0.06, 0.20);
   const PushParameterRanges ranges = PushParameterRanges::Defaults(box);
   // Slices of the default 36: flush with the long side, at 30-40 degrees, and near the short side.
-  const std::vector<Case> cases = {{0.16, 0.08, {0.0, 0.1}},
-                                   {0.16, 0.15, {0.55, 0.65}},
-                                   {0.24, 0.10, {1.45, 1.55}},
-                                   {0.24, 0.15, {0.0, 0.1}}};
+  std::vector<Case> cases = {{0.16, 0.08, {0.0, 0.1}},
+                             {0.16, 0.15, {0.55, 0.65}},
+                             {0.24, 0.10, {1.45, 1.55}},
+                             {0.24, 0.15, {0.0, 0.1}}};
+  cases.resize(BoxCases(cases.size()));
   std::mt19937_64 rng(12);
   int simulated = 0, failures = 0;
   std::string first_failure;

@@ -1,5 +1,5 @@
-// The quasi-static push simulator: step-size convergence, the disk closed form, the point-contact
-// model, line contacts and funnelling, capture, and input checks.
+// The quasi-static push simulator: step-size convergence (fixed and adaptive steps), the disk
+// closed form, the point-contact model, line contacts and funnelling, capture, and input checks.
 
 #include "regions/push_simulator.hpp"
 
@@ -10,6 +10,9 @@
 #include <cmath>
 #include <cstdio>
 #include <random>
+#include <vector>
+
+#include "regions/parameter_ranges.hpp"
 
 namespace pushgrasp::regions {
 namespace {
@@ -31,6 +34,16 @@ HandGeometry TestHand() {
 SimulationOptions WithStep(double step) {
   SimulationOptions options;
   options.step = step;
+  return options;
+}
+
+/// Adaptive steps as the box capture tracer takes them (BoxCaptureOptions::simulation) at base
+/// step h; the error target scales like the midpoint rule's local error, h^3.
+SimulationOptions AdaptiveSteps(double h = 1e-4) {
+  SimulationOptions options;
+  options.step = h;
+  options.max_step = 5e-3;
+  options.step_error = 1e-8 * std::pow(h / 1e-4, 3);
   return options;
 }
 
@@ -64,26 +77,131 @@ SimulationResult ExpectStepConverged(const Case& c, const PusherProfile& pusher,
   return coarse;
 }
 
-TEST(PushSimulatorConvergence, StepHalvingChangesFinalPoseLittle) {
-  const PusherProfile hand = TestHand().PushGraspProfile(0.16);
+/// Pushes by the 0.16 m aperture that are captured after contact with the fingertip or the palm.
+std::vector<Case> ConvergenceCases() {
   const ObjectShape can = ObjectShape::Cylinder(0.033, 0.12);
   const ObjectShape box = ObjectShape::Box(0.10, 0.06, 0.2);
   const double c_can = LimitSurfaceC(can, PressureModel::kUniform), c_box = LimitSurfaceC(box, PressureModel::kUniform);
   // The can's centre is 0.035 m inside the right finger's axis: it first touches the fingertip
   // on the inner side, slides off it, and is carried to the palm.
-  const SimulationResult can_run = ExpectStepConverged(
-      {"can on inner fingertip", can, {0, 0.045, 0.2, 0}, {0.4, c_can, {0, 0}}}, hand, PushOutcome::kCaptured);
+  return {{"can on inner fingertip", can, {0, 0.045, 0.2, 0}, {0.4, c_can, {0, 0}}},
+          {"box on palm at 20 deg", box, {0, 0.0, 0.15, 20 * kDeg}, {0.4, c_box, {0, 0}}},
+          {"box on palm, COF off", box, {0, 0.01, 0.15, -25 * kDeg}, {0.6, c_box, {0.01, -0.005}}},
+          {"box on fingertip", box, {0, 0.03, 0.2, 10 * kDeg}, {0.3, c_box, {0, 0}}}};
+}
+
+TEST(PushSimulatorConvergence, StepHalvingChangesFinalPoseLittle) {
+  const PusherProfile hand = TestHand().PushGraspProfile(0.16);
+  const std::vector<Case> cases = ConvergenceCases();
+  const SimulationResult can_run = ExpectStepConverged(cases[0], hand, PushOutcome::kCaptured);
   // First contact with the fingertip circle (centre (0.08, 0.078), radius 0.012 + 0.033).
   EXPECT_NEAR(can_run.first_contact_travel, 0.2 - 0.078 - std::sqrt(0.045 * 0.045 - 0.035 * 0.035), 1e-11);
   // Captured against the finger's inner side, on the palm.
   EXPECT_NEAR(can_run.final_pose.x, 0.08 - 0.012 - 0.033, 2e-5);
   EXPECT_NEAR(can_run.final_pose.y, 0.033, 2e-5);
-  ExpectStepConverged({"box on palm at 20 deg", box, {0, 0.0, 0.15, 20 * kDeg}, {0.4, c_box, {0, 0}}}, hand,
-                      PushOutcome::kCaptured);
-  ExpectStepConverged({"box on palm, COF off", box, {0, 0.01, 0.15, -25 * kDeg}, {0.6, c_box, {0.01, -0.005}}}, hand,
-                      PushOutcome::kCaptured);
-  ExpectStepConverged({"box on fingertip", box, {0, 0.03, 0.2, 10 * kDeg}, {0.3, c_box, {0, 0}}}, hand,
-                      PushOutcome::kCaptured);
+  for (std::size_t i = 1; i < cases.size(); ++i) ExpectStepConverged(cases[i], hand, PushOutcome::kCaptured);
+}
+
+TEST(PushSimulatorAdaptive, ConvergesAndAgreesWithFixedStepsInFarFewerSteps) {
+  const PusherProfile hand = TestHand().PushGraspProfile(0.16);
+  for (const Case& c : ConvergenceCases()) {
+    const SimulationResult fixed = SimulatePush(c.shape, c.start, hand, c.params, WithStep(1e-4));
+    const SimulationResult fine = SimulatePush(c.shape, c.start, hand, c.params, WithStep(5e-5));
+    const auto t0 = std::chrono::steady_clock::now();
+    const SimulationResult adaptive = SimulatePush(c.shape, c.start, hand, c.params, AdaptiveSteps());
+    const double microseconds = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+    const SimulationResult half = SimulatePush(c.shape, c.start, hand, c.params, AdaptiveSteps(5e-5));
+    auto distance = [](const SimulationResult& a, const SimulationResult& b) {
+      return std::hypot(a.final_pose.x - b.final_pose.x, a.final_pose.y - b.final_pose.y);
+    };
+    std::printf("[ %s ] adaptive: %d steps (fixed 0.1 mm: %d), %.2f us/step; vs h/2: |dp| = %.3g mm, dtravel = %.3g mm; "
+                "vs fixed 0.05 mm: |dp| = %.3g mm, dtheta = %.3g deg, dtravel = %.3g mm\n",
+                c.name, adaptive.steps, fixed.steps, microseconds / std::max(adaptive.steps, 1), 1e3 * distance(adaptive, half),
+                1e3 * (half.final_pose.travel - adaptive.final_pose.travel), 1e3 * distance(adaptive, fine),
+                (fine.final_pose.theta - adaptive.final_pose.theta) / kDeg, 1e3 * (fine.final_pose.travel - adaptive.final_pose.travel));
+    EXPECT_EQ(adaptive.outcome, PushOutcome::kCaptured) << c.name;
+    EXPECT_EQ(half.outcome, PushOutcome::kCaptured) << c.name;
+    // h against h/2 (the error target scaled with it).
+    EXPECT_LT(distance(adaptive, half), 1e-4) << c.name;
+    EXPECT_LT(std::abs(adaptive.final_pose.theta - half.final_pose.theta), 0.1 * kDeg) << c.name;
+    EXPECT_LT(std::abs(adaptive.final_pose.travel - half.final_pose.travel), 1e-4) << c.name;
+    // Against fixed steps. The box on the fingertip turns slowly past an unstable balance on the
+    // palm for 0.2 m, which stretches small differences in its turn into 0.17 mm of travel.
+    EXPECT_LT(distance(adaptive, fine), 1e-4) << c.name;
+    EXPECT_LT(std::abs(adaptive.final_pose.theta - fine.final_pose.theta), 0.1 * kDeg) << c.name;
+    EXPECT_LT(std::abs(adaptive.final_pose.travel - fine.final_pose.travel), 2e-4) << c.name;
+    EXPECT_LT(4 * adaptive.steps, fixed.steps) << c.name;
+  }
+}
+
+TEST(PushSimulatorAdaptive, CaptureTravelsMatchFixedStepsOverRandomBoxPushes) {
+  // What box capture tracing needs: capture travels (T = start height - capture travel) that
+  // agree with fixed 0.1 mm steps, over starts in front of the hand at every parameter extreme.
+  const ObjectShape box = ObjectShape::Box(0.10, 0.06, 0.2);
+  const std::vector<PushParameters> extremes = PushParameterRanges::Defaults(box).Extremes();
+  std::mt19937 rng(20240613);
+  std::uniform_real_distribution<double> unit(0, 1);
+  std::vector<double> differences;
+  int mismatches = 0, runs = 0;
+  long fixed_steps = 0, adaptive_steps = 0;
+  for (const double aperture : {0.16, 0.24}) {
+    const PusherProfile hand = TestHand().PushGraspProfile(aperture);
+    for (int i = 0; i < 40; ++i) {
+      const SimulatedPose start{0, (unit(rng) - 0.5) * 0.14, 0.16, (unit(rng) - 0.5) * M_PI};
+      for (const PushParameters& params : extremes) {
+        SimulationOptions fixed_options = WithStep(1e-4), adaptive_options = AdaptiveSteps();
+        for (SimulationOptions* o : {&fixed_options, &adaptive_options}) {
+          o->record_trajectory = false;
+          o->max_travel = 0.46;
+          o->max_travel_after_contact = 0.3;
+        }
+        const SimulationResult fixed = SimulatePush(box, start, hand, params, fixed_options);
+        const SimulationResult adaptive = SimulatePush(box, start, hand, params, adaptive_options);
+        ++runs;
+        fixed_steps += fixed.steps;
+        adaptive_steps += adaptive.steps;
+        const bool both = fixed.outcome == PushOutcome::kCaptured && adaptive.outcome == PushOutcome::kCaptured;
+        if (both) {
+          differences.push_back(std::abs(adaptive.capture_travel - fixed.capture_travel));
+        } else if ((fixed.outcome == PushOutcome::kCaptured) != (adaptive.outcome == PushOutcome::kCaptured)) {
+          ++mismatches;
+        }
+      }
+    }
+  }
+  ASSERT_GT(differences.size(), 200u);
+  std::sort(differences.begin(), differences.end());
+  double mean = 0;
+  for (const double d : differences) mean += d / static_cast<double>(differences.size());
+  const double p95 = differences[differences.size() * 95 / 100];
+  std::printf("[ adaptive vs fixed ] %d runs, %zu captured by both: |dtravel| mean %.4f mm, 95%% %.4f mm, max %.4f mm; "
+              "%d outcome mismatches; %.1fx fewer steps\n",
+              runs, differences.size(), 1e3 * mean, 1e3 * p95, 1e3 * differences.back(), mismatches,
+              static_cast<double>(fixed_steps) / static_cast<double>(adaptive_steps));
+  EXPECT_LT(mean, 2e-5);
+  EXPECT_LT(p95, 5e-5);
+  EXPECT_LE(mismatches, runs / 100);
+  EXPECT_GT(fixed_steps, 4 * adaptive_steps);
+}
+
+TEST(PushSimulatorOptions, TravelAfterContactIsCapped) {
+  const PusherProfile hand = TestHand().PushGraspProfile(0.16);
+  const std::vector<Case> cases = ConvergenceCases();
+  const Case& slow = cases[3];  // captured 0.3 m after first contact
+  SimulationOptions capped;
+  capped.max_travel_after_contact = 0.1;
+  const SimulationResult stopped = SimulatePush(slow.shape, slow.start, hand, slow.params, capped);
+  EXPECT_EQ(stopped.outcome, PushOutcome::kMaxTravel);
+  EXPECT_GT(stopped.final_pose.travel - stopped.first_contact_travel, 0.1);
+  EXPECT_LE(stopped.final_pose.travel - stopped.first_contact_travel, 0.1 + capped.step);
+  // A push captured within the cap is not changed by it.
+  const Case& quick = cases[1];
+  const SimulationResult free_run = SimulatePush(quick.shape, quick.start, hand, quick.params);
+  const SimulationResult capped_run = SimulatePush(quick.shape, quick.start, hand, quick.params, capped);
+  ASSERT_EQ(free_run.outcome, PushOutcome::kCaptured);
+  EXPECT_EQ(capped_run.outcome, PushOutcome::kCaptured);
+  EXPECT_EQ(capped_run.capture_travel, free_run.capture_travel);
+  EXPECT_EQ(capped_run.steps, free_run.steps);
 }
 
 /// The push travel at which the disk's contact angle alpha = atan2(x, y) (about the circle
@@ -339,6 +457,15 @@ TEST(PushSimulatorInputs, BadParametersThrow) {
   bad = {};
   bad.max_travel = NAN;
   throws_naming("max_travel", [&] { SimulatePush(can, start, hand, good, bad); });
+  bad = {};
+  bad.max_step = bad.step / 2;
+  throws_naming("max_step", [&] { SimulatePush(can, start, hand, good, bad); });
+  bad = AdaptiveSteps();
+  bad.step_error = 0;
+  throws_naming("step_error", [&] { SimulatePush(can, start, hand, good, bad); });
+  bad = {};
+  bad.max_travel_after_contact = -0.1;
+  throws_naming("max_travel_after_contact", [&] { SimulatePush(can, start, hand, good, bad); });
   throws_naming("start.x", [&] { SimulatePush(can, {0, NAN, 0.2, 0}, hand, good); });
   throws_naming("penetrates", [&] { SimulatePush(can, {0, 0, 0.02, 0}, hand, good); });
   throws_naming("penetrates", [&] {
