@@ -23,6 +23,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "bench/bench_io.hpp"
 #include "geometry/polygon_set.hpp"
 #include "planner/hand_file.hpp"
 #include "regions/capture_region.hpp"
@@ -615,26 +616,8 @@ Json ResultsJson(const RunConfig& config, const HandGeometry& hand, const std::v
   return out;
 }
 
-/// Writes PATH.tmp and renames it over PATH, so a reader never sees a half-written file.
 bool WriteJsonAtomically(const std::string& path, const Json& json) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream file(tmp);
-    file << json.dump(2) << '\n';
-    file.close();
-    if (!file) {
-      std::fprintf(stderr, "capture_bench: error: cannot write '%s'\n", tmp.c_str());
-      return false;
-    }
-  }
-  std::error_code error;
-  std::filesystem::rename(tmp, path, error);
-  if (error) {
-    std::fprintf(stderr, "capture_bench: error: cannot rename '%s' to '%s': %s\n", tmp.c_str(), path.c_str(),
-                 error.message().c_str());
-    return false;
-  }
-  return true;
+  return pushgrasp::bench::WriteJsonAtomically("capture_bench", path, json);
 }
 
 /// Parses the command line; reports every problem (as "capture_bench: error: ...") and returns
