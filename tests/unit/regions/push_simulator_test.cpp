@@ -13,23 +13,14 @@
 #include <vector>
 
 #include "regions/parameter_ranges.hpp"
+#include "support/hand.hpp"
 
 namespace pushgrasp::regions {
 namespace {
 
 constexpr double kDeg = M_PI / 180;
 
-HandGeometry TestHand() {
-  HandGeometry hand;
-  hand.name = "test";
-  hand.palm_width = 0.28;
-  hand.finger_radius = 0.012;
-  hand.finger_length = 0.09;
-  hand.wrist_length = 0.12;
-  hand.pushing_height = 0.03;
-  for (int i = 0; i <= 8; ++i) hand.apertures.push_back(0.08 + 0.02 * i);
-  return hand;
-}
+HandGeometry TestHand() { return testing::BarrettLikeHand(); }
 
 SimulationOptions WithStep(double step) {
   SimulationOptions options;
