@@ -1,4 +1,5 @@
 #include "planner/hand_file.hpp"
+#include "support/diagnostics.hpp"
 
 #include <gtest/gtest.h>
 
@@ -43,31 +44,17 @@ constexpr const char* kBase =
     "apertures: [0.08, 0.10, 0.12]\n";   // 7
 
 /// kBase with the single occurrence of `from` replaced by `to`.
+using testing::Joined;
+
 std::string Edited(const std::string& from, const std::string& to) {
-  std::string text = kBase;
-  const std::size_t at = text.find(from);
-  if (at == std::string::npos || text.find(from, at + 1) != std::string::npos) {
-    ADD_FAILURE() << "'" << from << "' does not occur exactly once in the base hand";
-    return text;
-  }
-  return text.replace(at, from.size(), to);
+  return testing::EditedOnce(kBase, from, to, "hand");
 }
 
 /// The diagnostics ParseHand reports for `text` (empty if it loads).
 std::vector<Diagnostic> Problems(const std::string& text) {
-  try {
-    ParseHand(text, "hand.yaml");
-  } catch (const InputError& e) {
-    return e.diagnostics();
-  }
-  return {};
+  return testing::DiagnosticsOf([&] { ParseHand(text, "hand.yaml"); });
 }
 
-std::string Joined(const std::vector<Diagnostic>& diagnostics) {
-  std::string joined;
-  for (const Diagnostic& d : diagnostics) joined += d.ToString() + "\n";
-  return joined;
-}
 
 TEST(LoadHand, BarrettHand) {
   const regions::HandGeometry hand = LoadHand((DataDir() / "hands/barrett.yaml").string());
@@ -115,7 +102,7 @@ TEST(LoadHand, UnreadableFiles) {
 }
 
 TEST(LoadHand, OversizedFileIsRefused) {
-  const fs::path path = fs::path(testing::TempDir()) / "pushgrasp_oversized_hand.yaml";
+  const fs::path path = fs::path(::testing::TempDir()) / "pushgrasp_oversized_hand.yaml";
   {
     std::ofstream out(path, std::ios::binary);
     out << kBase << '#' << std::string(kMaxHandFileBytes, 'x') << '\n';
@@ -131,7 +118,7 @@ TEST(LoadHand, OversizedFileIsRefused) {
 }
 
 TEST(LoadHand, DiagnosticsNameThePath) {
-  const fs::path path = fs::path(testing::TempDir()) / "pushgrasp_bad_hand.yaml";
+  const fs::path path = fs::path(::testing::TempDir()) / "pushgrasp_bad_hand.yaml";
   {
     std::ofstream out(path, std::ios::binary);
     out << Edited("finger_radius: 0.012", "finger_radius: -0.012");

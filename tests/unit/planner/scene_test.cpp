@@ -1,4 +1,5 @@
 #include "planner/scene.hpp"
+#include "support/diagnostics.hpp"
 
 #include <gtest/gtest.h>
 
@@ -54,31 +55,17 @@ constexpr const char* kBase =
     "  object: can\n";                                                      // 20
 
 /// kBase with the single occurrence of `from` replaced by `to`.
+using testing::Joined;
+
 std::string Edited(const std::string& from, const std::string& to) {
-  std::string text = kBase;
-  const std::size_t at = text.find(from);
-  if (at == std::string::npos || text.find(from, at + 1) != std::string::npos) {
-    ADD_FAILURE() << "'" << from << "' does not occur exactly once in the base scene";
-    return text;
-  }
-  return text.replace(at, from.size(), to);
+  return testing::EditedOnce(kBase, from, to, "scene");
 }
 
 /// The diagnostics ParseScene reports for `text` (empty if it loads).
 std::vector<Diagnostic> Problems(const std::string& text) {
-  try {
-    ParseScene(text, "test.yaml");
-  } catch (const InputError& e) {
-    return e.diagnostics();
-  }
-  return {};
+  return testing::DiagnosticsOf([&] { ParseScene(text, "test.yaml"); });
 }
 
-std::string Joined(const std::vector<Diagnostic>& diagnostics) {
-  std::string joined;
-  for (const Diagnostic& d : diagnostics) joined += d.ToString() + "\n";
-  return joined;
-}
 
 TEST(Diagnostic, FormatsLocationParts) {
   EXPECT_EQ((Diagnostic{"a.yaml", 3, 7, "bad"}).ToString(), "a.yaml:3:7: error: bad");

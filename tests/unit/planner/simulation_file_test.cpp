@@ -1,4 +1,5 @@
 #include "planner/simulation_file.hpp"
+#include "support/diagnostics.hpp"
 
 #include <gtest/gtest.h>
 
@@ -46,31 +47,17 @@ constexpr const char* kBase =
     "  pressure: uniform\n";                      // 15: value at 13
 
 /// kBase with the single occurrence of `from` replaced by `to`.
+using testing::Joined;
+
 std::string Edited(const std::string& from, const std::string& to, const std::string& base = kBase) {
-  std::string text = base;
-  const std::size_t at = text.find(from);
-  if (at == std::string::npos || text.find(from, at + 1) != std::string::npos) {
-    ADD_FAILURE() << "'" << from << "' does not occur exactly once in the base simulation";
-    return text;
-  }
-  return text.replace(at, from.size(), to);
+  return testing::EditedOnce(base, from, to, "simulation");
 }
 
 /// The diagnostics ParseSimulation reports for `text` (empty if it loads).
 std::vector<Diagnostic> Problems(const std::string& text) {
-  try {
-    ParseSimulation(text, BaseName());
-  } catch (const InputError& e) {
-    return e.diagnostics();
-  }
-  return {};
+  return testing::DiagnosticsOf([&] { ParseSimulation(text, BaseName()); });
 }
 
-std::string Joined(const std::vector<Diagnostic>& diagnostics) {
-  std::string joined;
-  for (const Diagnostic& d : diagnostics) joined += d.ToString() + "\n";
-  return joined;
-}
 
 /// One expected diagnostic in the base file: line, column, message.
 struct Expected {
