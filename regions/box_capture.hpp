@@ -80,8 +80,9 @@ class BoxCapture {
   /// d + T. `front` is FrontRegion(trace.theta).
   PolygonSet SliceRegion(const CaptureTrace& trace, const PolygonSet& front, double distance) const;
 
-  /// Positions whose footprint, swept over the slice, lies in front of the hand (reachable
-  /// from far in front along -y without touching it): exact, outer-bounded hand and sweep.
+  /// Inner bound of the positions whose footprint, at every theta of the slice, lies in front
+  /// of the hand (reachable from far in front along -y without touching it): exact polygon
+  /// operations on outer bounds of the hand and of the swept footprint.
   PolygonSet FrontRegion(const ThetaInterval& theta) const;
 
   /// Margin subtracted from the top for the simulator's step error (m).
