@@ -34,13 +34,48 @@ PolygonSet CapsuleOuter(const RoundedSegment& part) {
   return ends.ConvexHull();
 }
 
+/// A slice interval up to symmetries: a half turn and the mirror x -> -x, theta -> -theta.
+/// `mirrored` says whether the representative's region must be mirrored to give this slice's.
+struct Representative {
+  long long key;  // the representative's lower end in units of 1e-9 rad
+  ThetaInterval theta;
+  bool mirrored;
+};
+
+Representative RepresentativeOf(const ThetaInterval& t, bool use_half_turn, bool use_mirror) {
+  std::vector<Representative> variants;
+  for (const bool mirror : {false, true}) {
+    if (mirror && !use_mirror) continue;
+    const double lo = mirror ? -t.hi : t.lo, hi = mirror ? -t.lo : t.hi;
+    for (const double shift : {0.0, M_PI, -M_PI}) {
+      if (shift != 0 && !use_half_turn) continue;
+      const double a = lo + shift, b = hi + shift;
+      if (a < -M_PI - 1e-12 || b > M_PI + 1e-12) continue;
+      variants.push_back({std::llround(a * 1e9), {std::max(-M_PI, a), std::min(M_PI, b)}, mirror});
+    }
+  }
+  return *std::min_element(variants.begin(), variants.end(),
+                           [](const Representative& x, const Representative& y) { return x.key < y.key; });
+}
+
+CaptureTrace MirroredTrace(const CaptureTrace& trace) {
+  CaptureTrace mirrored;
+  for (std::size_t i = trace.x.size(); i-- > 0;) {
+    mirrored.x.push_back(-trace.x[i]);
+    mirrored.top.push_back(trace.top[i]);
+  }
+  mirrored.simulations = trace.simulations;
+  return mirrored;
+}
+
 }  // namespace
 
 BoxCapture::BoxCapture(const ObjectShape& shape, const HandGeometry& hand, double aperture,
-                       const PushParameterRanges& ranges, const BoxCaptureOptions& options)
-    : shape_(shape), hand_(hand), aperture_(aperture), options_(options) {
+                       const PushParameterRanges& ranges, const BoxCaptureOptions& options, PushAction action)
+    : shape_(shape), hand_(hand), action_(action), options_(options) {
   Require(shape.kind() == ObjectShape::Kind::kBox, "the shape must be a box, got " + shape.Describe());
-  profile_ = hand.PushGraspProfile(aperture);
+  const bool grasp = action == PushAction::kPushGrasp;
+  profile_ = grasp ? hand.PushGraspProfile(aperture) : hand.SweepProfile(aperture);
   ranges.Validate(shape);
   Require(options.theta_step > 0 && options.theta_resolution > 0, "theta_step and theta_resolution must be > 0");
   Require(options.x_grid > 0 && options.x_resolution > 0 && options.x_resolution <= options.x_grid,
@@ -49,10 +84,31 @@ BoxCapture::BoxCapture(const ObjectShape& shape, const HandGeometry& hand, doubl
   Require(options.max_travel_after_contact > 0, "max_travel_after_contact must be > 0");
   options.simulation.Validate();
   const double narrow = std::min(shape.size_x(), shape.size_y());
-  Require(narrow < aperture - 2 * hand.finger_radius,
+  Require(!grasp || narrow < aperture - 2 * hand.finger_radius,
           "aperture " + std::to_string(aperture) + " m is too small for " + shape.Describe() +
               " (neither side fits between the fingers)");
   extremes_ = ranges.Extremes();
+  const double r = shape.BoundingRadius();
+  if (grasp) {
+    // Only centres within reach of the fingers' inner sides can end between them.
+    reach_hi_ = aperture / 2 + hand.finger_radius + r;
+    reach_lo_ = -reach_hi_;
+  } else {
+    // Only centres within reach of the sweeping surface are touched.
+    reach_lo_ = INFINITY, reach_hi_ = -INFINITY;
+    for (const RoundedSegment& part : profile_.parts) {
+      reach_lo_ = std::min(reach_lo_, std::min(part.a.x(), part.b.x()) - part.radius - r);
+      reach_hi_ = std::max(reach_hi_, std::max(part.a.x(), part.b.x()) + part.radius + r);
+    }
+  }
+  auto has = [&](const Vec2& c) {
+    return std::any_of(ranges.cof_offsets.begin(), ranges.cof_offsets.end(),
+                       [&](const Vec2& d) { return (d - c).norm() <= 1e-12; });
+  };
+  half_turn_symmetric_ = std::all_of(ranges.cof_offsets.begin(), ranges.cof_offsets.end(),
+                                     [&](const Vec2& c) { return has(-c); });
+  mirror_symmetric_ = grasp && std::all_of(ranges.cof_offsets.begin(), ranges.cof_offsets.end(),
+                                           [](const Vec2& c) { return c.isZero(); });
 }
 
 double BoxCapture::SimulationMargin() const { return std::max(1e-4, options_.simulation.step); }
@@ -67,6 +123,12 @@ double BoxCapture::CaptureLine(double x, double theta) const {
   double worst = INFINITY;
   for (const PushParameters& params : extremes_) {
     const SimulationResult r = SimulatePush(shape_, {0, x, far, theta}, profile_, params, sim);
+    if (action_ == PushAction::kSweep) {
+      // Kept: touched, and still being pushed (not escaped or jammed) max_travel_after_contact on.
+      if (!(r.outcome == PushOutcome::kMaxTravel && r.first_contact_travel < INFINITY)) return kNever;
+      worst = std::min(worst, far - r.first_contact_travel);
+      continue;
+    }
     if (r.outcome != PushOutcome::kCaptured ||
         r.capture_travel - r.first_contact_travel > options_.max_travel_after_contact) {
       return kNever;
@@ -128,12 +190,10 @@ CaptureTrace BoxCapture::Trace(const ThetaInterval& theta) const {
   // Lateral samples are independent, and whether an interval is bisected depends on its ends
   // only: the grid and then every interval's bisection run in parallel, and give the samples
   // and values of a serial left-to-right run.
-  // Only centres within reach of the fingers' inner sides can end between them.
-  const double reach = aperture_ / 2 + hand_.finger_radius + shape_.BoundingRadius();
-  const int cells = static_cast<int>(std::ceil(2 * reach / options_.x_grid));
+  const int cells = static_cast<int>(std::ceil((reach_hi_ - reach_lo_) / options_.x_grid));
   std::vector<Sample> grid(static_cast<std::size_t>(cells) + 1);
   tbb::parallel_for(0, cells + 1, [&](int i) {
-    const double x = -reach + 2 * reach * i / cells;
+    const double x = reach_lo_ + (reach_hi_ - reach_lo_) * i / cells;
     grid[static_cast<std::size_t>(i)] = {x, WorstOverSlice(x, theta)};
   });
   // Bisect where the outcome changes or T varies by more than the y tolerance.
@@ -153,7 +213,7 @@ CaptureTrace BoxCapture::Trace(const ThetaInterval& theta) const {
   return trace;
 }
 
-PolygonSet BoxCapture::FrontRegion(const ThetaInterval& theta) const {
+std::vector<PolygonSet> BoxCapture::ObstaclePiecesOuter(const ThetaInterval& theta) const {
   // Each convex piece of a sweep is a hull over its sub-interval, which also fills the wedge
   // between a face's first and last positions (depth about the bounding radius times the
   // sub-interval): sub-intervals short enough keep that within the y tolerance.
@@ -167,15 +227,32 @@ PolygonSet BoxCapture::FrontRegion(const ThetaInterval& theta) const {
       sweep.push_back(std::move(piece));
     }
   }
-  const PolygonSet down = PolygonSet::Rectangle({-kSweepHalfWidth, -2.0}, {kSweepHalfWidth, 0.0});
   std::vector<PolygonSet> obstacles;
   for (const RoundedSegment& part : profile_.parts) {
     const PolygonSet hand_piece = CapsuleOuter(part);
-    for (const PolygonSet& piece : sweep) obstacles.push_back(hand_piece.MinkowskiSum(piece.Reflected()).MinkowskiSum(down));
+    for (const PolygonSet& piece : sweep) obstacles.push_back(hand_piece.MinkowskiSum(piece.Reflected()));
   }
-  const double reach = hand_.palm_width / 2 + shape_.BoundingRadius() + 0.01;
-  const PolygonSet window = PolygonSet::Rectangle({-reach, -1.0}, {reach, 2.0});
+  return obstacles;
+}
+
+PolygonSet BoxCapture::FrontRegion(const ThetaInterval& theta) const {
+  const PolygonSet down = PolygonSet::Rectangle({-kSweepHalfWidth, -2.0}, {kSweepHalfWidth, 0.0});
+  std::vector<PolygonSet> obstacles = ObstaclePiecesOuter(theta);
+  for (PolygonSet& piece : obstacles) piece = piece.MinkowskiSum(down);
+  const PolygonSet window = PolygonSet::Rectangle({reach_lo_ - 0.01, -1.0}, {reach_hi_ + 0.01, 2.0});
   return window.Difference(PolygonSet::UnionOf(obstacles));
+}
+
+PolygonSet BoxCapture::CertainPenetrationInner(double depth) const {
+  return profile_.DilatedInner(std::min(shape_.size_x(), shape_.size_y()) / 2 - depth);
+}
+
+PolygonSet BoxCapture::ContactBandOuter(const ThetaInterval& theta, double tolerance) const {
+  Require(std::isfinite(tolerance) && tolerance > 0, "the contact tolerance must be finite and > 0");
+  std::vector<PolygonSet> obstacles = ObstaclePiecesOuter(theta);
+  const PolygonSet grow = PolygonSet::Rectangle({-tolerance, -tolerance}, {tolerance, tolerance});
+  for (PolygonSet& piece : obstacles) piece = piece.MinkowskiSum(grow);
+  return PolygonSet::UnionOf(obstacles).Difference(CertainPenetrationInner(tolerance));
 }
 
 PolygonSet BoxCapture::SliceRegion(const CaptureTrace& trace, const PolygonSet& front, double distance) const {
@@ -202,6 +279,32 @@ PolygonSet BoxCapture::SliceRegion(const CaptureTrace& trace, const PolygonSet& 
   }
   if (runs.empty()) return {};
   return front.Intersection(PolygonSet::UnionOf(runs));
+}
+
+std::pair<CaptureTrace, PolygonSet> BoxCaptureSlices::Slice(const ThetaInterval& theta) const {
+  // The front region is geometry only: a rectangle maps onto itself under a half turn, and the
+  // push-grasp profile is mirror symmetric. T also depends on the COFs (BoxCapture's flags).
+  const bool grasp = capture_.action() == PushAction::kPushGrasp;
+  const Representative geometric = RepresentativeOf(theta, true, grasp);
+  auto front = fronts_.find(geometric.key);
+  if (front == fronts_.end()) front = fronts_.emplace(geometric.key, capture_.FrontRegion(geometric.theta)).first;
+  const Representative mechanical = RepresentativeOf(theta, capture_.HalfTurnSymmetric(), capture_.MirrorSymmetric());
+  auto trace = traces_.find(mechanical.key);
+  if (trace == traces_.end()) trace = traces_.emplace(mechanical.key, capture_.Trace(mechanical.theta)).first;
+  CaptureTrace trace_here = mechanical.mirrored ? MirroredTrace(trace->second) : trace->second;
+  trace_here.theta = theta;
+  return {std::move(trace_here), geometric.mirrored ? front->second.MirroredX() : front->second};
+}
+
+long long BoxCaptureSlices::Simulations() const {
+  long long total = 0;
+  for (const auto& [key, trace] : traces_) total += trace.simulations;
+  return total;
+}
+
+PolygonSet BoxCaptureSlices::Region(const ThetaInterval& theta, double distance) const {
+  const auto [trace, front] = Slice(theta);
+  return capture_.SliceRegion(trace, front, distance);
 }
 
 }  // namespace pushgrasp::regions

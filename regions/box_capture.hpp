@@ -1,13 +1,20 @@
 #pragma once
-/// Push-grasp capture of a box by the hand profile, traced with the forward simulator
-/// (MECHANICS.md section 6: no closed form is known for boxes).
+/// Capture of a box by the hand, traced with the forward simulator (MECHANICS.md section 6: no
+/// closed form is known for boxes), for the two pushing actions:
+///  - push-grasp (push-grasp profile, hand frame): captured = touching the palm between the
+///    fingers and moving rigidly with the hand;
+///  - sweep (sweep profile, sweep frame): captured = touched within the sweep distance and not
+///    lost (escaped round an end of the surface, or jammed) before the sweep ends (paper, section
+///    III-B). Traced as "still being pushed max_travel_after_contact after first contact", so the
+///    region holds for sweeps up to that long.
 ///
 /// Translation invariance reduces the capture region to one function per orientation: with
-/// T(x, theta) = y_contact(x, theta) - d*(x, theta) (the start height whose push is captured
-/// after exactly zero travel past first contact, shifted back by d*), a start pose in front of
-/// the hand is captured within push distance d iff y <= d + T(x, theta). T does not depend on d,
-/// so it is traced once per slice and serves every push distance; regions for longer pushes
-/// contain those for shorter ones exactly.
+/// T(x, theta) the start height of a push that is captured after exactly zero travel (push-grasp:
+/// y_contact(x, theta) - d*(x, theta), d* the travel from first contact to capture; sweep: the
+/// first-contact height y_contact(x, theta)), a start pose in front of the hand is captured
+/// within push distance d iff y <= d + T(x, theta). T does not depend on d, so it is traced once
+/// per slice and serves every push distance; regions for longer pushes contain those for
+/// shorter ones exactly.
 ///
 /// Per slice [theta_lo, theta_hi]:
 ///  - T is simulated for every parameter extreme (mu_lo/mu_hi x c_lo/c_hi x each COF), keeping
@@ -29,6 +36,7 @@
 /// and 100 to 300 lateral samples per 10 degree slice, 0.1 to 0.5 ms each; lateral samples run
 /// in parallel.
 
+#include <map>
 #include <vector>
 
 #include "regions/hand_profile.hpp"
@@ -48,7 +56,9 @@ struct BoxCaptureOptions {
   /// 0.1 mm steps for the same accuracy, see push_simulator_test.cpp); max_travel and
   /// max_travel_after_contact are set per trace.
   SimulationOptions simulation = {.max_step = 5e-3, .step_error = 1e-8};
-  double max_travel_after_contact = 0.3;  ///< d* beyond this counts as never captured (m)
+  /// Push-grasp: d* beyond this counts as never captured (m). Sweep: the longest sweep the
+  /// region holds for.
+  double max_travel_after_contact = 0.3;
 };
 
 /// T(x) on one slice at its x samples (increasing x); -infinity where some theta sample and
@@ -60,12 +70,15 @@ struct CaptureTrace {
   int simulations = 0;  ///< upper bound: a failing extreme ends a capture line early
 };
 
+/// The pushing action whose capture is traced (see the file comment).
+enum class PushAction { kPushGrasp, kSweep };
+
 class BoxCapture {
  public:
-  /// Throws std::invalid_argument for a non-box shape, an aperture the hand cannot take, bad
-  /// ranges or options.
+  /// Throws std::invalid_argument for a non-box shape, an aperture the hand cannot take (for a
+  /// push-grasp also one the box cannot pass), bad ranges or options.
   BoxCapture(const ObjectShape& shape, const HandGeometry& hand, double aperture, const PushParameterRanges& ranges,
-             const BoxCaptureOptions& options = {});
+             const BoxCaptureOptions& options = {}, PushAction action = PushAction::kPushGrasp);
 
   /// T(x, theta), worst over the parameter extremes, by simulation (-infinity if any extreme
   /// escapes, jams or needs more than max_travel_after_contact).
@@ -85,8 +98,24 @@ class BoxCapture {
   /// operations on outer bounds of the hand and of the swept footprint.
   PolygonSet FrontRegion(const ThetaInterval& theta) const;
 
+  /// Outer bound of the positions where the footprint, at some theta of the slice, is within
+  /// `tolerance` of the pusher without certainly penetrating it: the pusher's C-obstacle dilated
+  /// by `tolerance`, less CertainPenetrationInner(tolerance). Where a box being pushed can be.
+  PolygonSet ContactBandOuter(const ThetaInterval& theta, double tolerance) const;
+  /// Inner bound of the positions where the footprint penetrates the pusher at every
+  /// orientation by more than `depth`: the pusher dilated by the footprint's inradius less
+  /// `depth` (the inscribed disk then reaches into it).
+  PolygonSet CertainPenetrationInner(double depth) const;
+
   /// Margin subtracted from the top for the simulator's step error (m).
   double SimulationMargin() const;
+
+  PushAction action() const { return action_; }
+  /// Whether T(x, theta + pi) = T(x, theta) (the COF set is closed under negation) and whether
+  /// T(-x, -theta) = T(x, theta) (a push-grasp, whose profile is symmetric, and every COF at the
+  /// centre): slices related by them share traces.
+  bool HalfTurnSymmetric() const { return half_turn_symmetric_; }
+  bool MirrorSymmetric() const { return mirror_symmetric_; }
 
  private:
   struct SliceLine {
@@ -95,6 +124,8 @@ class BoxCapture {
   };
   /// The worst T at lateral offset x over the orientations of `theta` (see the file comment).
   SliceLine WorstOverSlice(double x, const ThetaInterval& theta) const;
+  /// The pusher's C-obstacle over the slice (outer bound), as convex pieces.
+  std::vector<PolygonSet> ObstaclePiecesOuter(const ThetaInterval& theta) const;
   struct Sample {
     double x = 0;
     SliceLine line;
@@ -104,10 +135,36 @@ class BoxCapture {
 
   ObjectShape shape_;
   HandGeometry hand_;
-  double aperture_;
+  PushAction action_;
   PusherProfile profile_;
+  /// Lateral range of the start positions that can end captured.
+  double reach_lo_ = 0, reach_hi_ = 0;
   std::vector<PushParameters> extremes_;
   BoxCaptureOptions options_;
+  bool half_turn_symmetric_ = false, mirror_symmetric_ = false;
+};
+
+/// The slices of a BoxCapture's regions, traced when first asked for and shared between slices
+/// that its symmetries map onto each other (a half turn; the mirror x -> -x, theta -> -theta).
+/// Not thread-safe (the caches fill lazily).
+class BoxCaptureSlices {
+ public:
+  explicit BoxCaptureSlices(BoxCapture capture) : capture_(std::move(capture)) {}
+
+  /// The inner polygon of the region for push distance d on slice `theta`.
+  PolygonSet Region(const ThetaInterval& theta, double distance) const;
+  /// The trace and front region of slice `theta` (from the caches, mirrored where needed).
+  std::pair<CaptureTrace, PolygonSet> Slice(const ThetaInterval& theta) const;
+
+  const BoxCapture& capture() const { return capture_; }
+  /// Simulations run so far for the cached traces.
+  long long Simulations() const;
+
+ private:
+  BoxCapture capture_;
+  // By representative slice: its lower end in units of 1e-9 rad.
+  mutable std::map<long long, CaptureTrace> traces_;
+  mutable std::map<long long, PolygonSet> fronts_;
 };
 
 }  // namespace pushgrasp::regions

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -22,41 +21,6 @@ std::vector<ThetaInterval> Slicing(const ObjectShape& shape, const CaptureOption
   return UniformSlicing(options.slices, shape.IsRotationallySymmetric());
 }
 
-/// A slice interval up to the box's symmetries: a half turn (the rectangle maps onto itself)
-/// and the mirror x -> -x, theta -> -theta (the hand is symmetric). `mirrored` says whether
-/// the representative's region must be mirrored to give this slice's.
-struct Representative {
-  long long key;  // the representative's lower end in units of 1e-9 rad
-  ThetaInterval theta;
-  bool mirrored;
-};
-
-
-Representative RepresentativeOf(const ThetaInterval& t, bool use_mirror) {
-  std::vector<Representative> variants;
-  for (const bool mirror : {false, true}) {
-    if (mirror && !use_mirror) continue;
-    const double lo = mirror ? -t.hi : t.lo, hi = mirror ? -t.lo : t.hi;
-    for (const double shift : {0.0, M_PI, -M_PI}) {
-      const double a = lo + shift, b = hi + shift;
-      if (a < -M_PI - 1e-12 || b > M_PI + 1e-12) continue;
-      variants.push_back({std::llround(a * 1e9), {std::max(-M_PI, a), std::min(M_PI, b)}, mirror});
-    }
-  }
-  return *std::min_element(variants.begin(), variants.end(),
-                           [](const Representative& x, const Representative& y) { return x.key < y.key; });
-}
-
-CaptureTrace MirroredTrace(const CaptureTrace& trace, const ThetaInterval& theta) {
-  CaptureTrace mirrored;
-  mirrored.theta = theta;
-  for (std::size_t i = trace.x.size(); i-- > 0;) {
-    mirrored.x.push_back(-trace.x[i]);
-    mirrored.top.push_back(trace.top[i]);
-  }
-  return mirrored;
-}
-
 }  // namespace
 
 struct PushGraspCapture::Impl {
@@ -67,11 +31,7 @@ struct PushGraspCapture::Impl {
   CaptureOptions options;
   std::vector<ThetaInterval> slicing;
   std::optional<DiskCapture> disk;
-  std::optional<BoxCapture> box;
-  bool mirror_symmetric = false;  // every COF at the centre
-  // Box caches, by representative slice (see RepresentativeOf).
-  mutable std::map<long long, CaptureTrace> traces;
-  mutable std::map<long long, PolygonSet> fronts;
+  std::optional<BoxCaptureSlices> box;
 
   Impl(const ObjectShape& s, const HandGeometry& h, double a, const PushParameterRanges& r, const CaptureOptions& o)
       : shape(s), hand(h), aperture(a), ranges(r), options(o), slicing(Slicing(s, o)) {
@@ -79,31 +39,14 @@ struct PushGraspCapture::Impl {
     if (shape.kind() == ObjectShape::Kind::kCylinder) {
       disk.emplace(shape.radius(), hand, aperture, ranges.mu_hi, ranges.c_hi);
     } else {
-      box.emplace(shape, hand, aperture, ranges, options.box ? *options.box : BoxCaptureOptions{});
-      mirror_symmetric = std::all_of(ranges.cof_offsets.begin(), ranges.cof_offsets.end(),
-                                     [](const Vec2& c) { return c.isZero(); });
+      box.emplace(BoxCapture(shape, hand, aperture, ranges, options.box ? *options.box : BoxCaptureOptions{}));
     }
   }
 
   double Tolerance(double disk_gap) const {
     if (disk) return disk_gap;
     const BoxCaptureOptions o = options.box ? *options.box : BoxCaptureOptions{};
-    return std::max(o.x_resolution, o.y_tolerance) + box->SimulationMargin();
-  }
-
-  /// The box's trace and front region on slice t, from the caches.
-  std::pair<CaptureTrace, PolygonSet> BoxSlice(const ThetaInterval& t) const {
-    // The front region needs no COF symmetry: it is geometry only.
-    const Representative geometric = RepresentativeOf(t, true);
-    auto front = fronts.find(geometric.key);
-    if (front == fronts.end()) front = fronts.emplace(geometric.key, box->FrontRegion(geometric.theta)).first;
-    PolygonSet front_here = geometric.mirrored ? front->second.MirroredX() : front->second;
-    const Representative mechanical = RepresentativeOf(t, mirror_symmetric);
-    auto trace = traces.find(mechanical.key);
-    if (trace == traces.end()) trace = traces.emplace(mechanical.key, box->Trace(mechanical.theta)).first;
-    CaptureTrace trace_here = mechanical.mirrored ? MirroredTrace(trace->second, t) : trace->second;
-    trace_here.theta = t;
-    return {std::move(trace_here), std::move(front_here)};
+    return std::max(o.x_resolution, o.y_tolerance) + box->capture().SimulationMargin();
   }
 
   CaptureRegion RegionOn(double distance, const std::vector<ThetaInterval>& slices) const {
@@ -120,8 +63,7 @@ struct PushGraspCapture::Impl {
     }
     std::vector<Slice> out;
     for (const ThetaInterval& t : slices) {
-      const auto [trace, front] = BoxSlice(t);
-      out.push_back({t, box->SliceRegion(trace, front, distance)});
+      out.push_back({t, box->Region(t, distance)});
     }
     result.region = SlicedRegion(std::move(out));
     result.tolerance = Tolerance(0);
@@ -152,9 +94,7 @@ CaptureRegion PushGraspCapture::RegionOver(double distance, const ThetaInterval&
 }
 
 int PushGraspCapture::Simulations() const {
-  int total = 0;
-  for (const auto& [key, trace] : impl_->traces) total += trace.simulations;
-  return total;
+  return impl_->box ? static_cast<int>(impl_->box->Simulations()) : 0;
 }
 
 MinimumPushDistance PushGraspCapture::MinimumDistance(const SlicedRegion& uncertainty_in_hand,

@@ -26,6 +26,20 @@ PusherProfile PusherProfile::Circle(double radius) {
   return profile;
 }
 
+geometry::PolygonSet PusherProfile::DilatedInner(double extra) const {
+  using geometry::PolygonSet;
+  constexpr int kSides = 32;
+  std::vector<PolygonSet> grown;
+  for (const RoundedSegment& part : parts) {
+    const double radius = part.radius + extra;
+    if (radius <= 0) continue;
+    grown.push_back(PolygonSet::Disk(part.a, radius, kSides, geometry::Bound::kInner)
+                        .Union(PolygonSet::Disk(part.b, radius, kSides, geometry::Bound::kInner))
+                        .ConvexHull());
+  }
+  return PolygonSet::UnionOf(grown);
+}
+
 void HandGeometry::Validate() const {
   RequirePositive("palm_width", palm_width);
   RequirePositive("finger_radius", finger_radius);

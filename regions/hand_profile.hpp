@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "geometry/planar.hpp"
+#include "geometry/polygon_set.hpp"
 
 namespace pushgrasp::regions {
 
@@ -36,6 +37,10 @@ struct PusherProfile {
   bool Captures() const { return capture_x_lo <= capture_x_hi; }
   /// A disk of the given radius centred at the origin (a point pusher for radius 0).
   static PusherProfile Circle(double radius);
+
+  /// Inner polygon of the points within radius + `extra` of some part: what a disk of radius
+  /// `extra` centred there certainly overlaps. Parts whose grown radius is <= 0 are left out.
+  geometry::PolygonSet DilatedInner(double extra) const;
 };
 
 /// A Barrett-like hand at the pushing height (data/hands/*.yaml; the robot issue ties it to the

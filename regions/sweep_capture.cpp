@@ -1,60 +1,121 @@
 #include "regions/sweep_capture.hpp"
 
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <string>
+
+#include "regions/box_capture.hpp"
 
 namespace pushgrasp::regions {
 
 namespace {
 
-/// Pulls the region's corners inside by this much, so that rounding can never put them out.
+/// Pulls the cylinder region's corners inside by this much, so that rounding can never put them
+/// out.
 constexpr double kMargin = 1e-9;
 
-void RequireCylinder(const ObjectShape& shape, const char* what) {
-  if (shape.kind() != ObjectShape::Kind::kCylinder) {
-    throw std::invalid_argument(std::string(what) + ": only cylinders are supported so far, got " + shape.Describe());
-  }
+void Require(bool ok, const std::string& message) {
+  if (!ok) throw std::invalid_argument("SweepCapture: " + message);
 }
 
 }  // namespace
 
-SlicedRegion SweepCaptureRegionInner(const ObjectShape& shape, const HandGeometry& hand, double aperture,
-                                     double distance) {
-  RequireCylinder(shape, "SweepCaptureRegionInner");
-  if (!(std::isfinite(distance) && distance >= 0)) {
-    throw std::invalid_argument("SweepCaptureRegionInner: the sweep distance must be finite and >= 0");
+struct SweepCapture::Impl {
+  ObjectShape shape;
+  HandGeometry hand;
+  double aperture;
+  CaptureOptions options;
+  PusherProfile profile;
+  std::optional<BoxCaptureSlices> box;
+
+  Impl(const ObjectShape& s, const HandGeometry& h, double a, const PushParameterRanges& ranges,
+       const CaptureOptions& o)
+      : shape(s), hand(h), aperture(a), options(o), profile(h.SweepProfile(a)) {
+    ranges.Validate(shape);
+    if (shape.kind() == ObjectShape::Kind::kBox) {
+      box.emplace(BoxCapture(shape, hand, aperture, ranges, options.box ? *options.box : BoxCaptureOptions{},
+                             PushAction::kSweep));
+    }
   }
-  const PusherProfile profile = hand.SweepProfile(aperture);
-  const RoundedSegment& surface = profile.parts.front();
-  const double front = surface.a.y() + surface.radius, r = shape.radius();
-  if (distance <= 2 * kMargin) return {};
-  return SlicedRegion::FullCircle(PolygonSet::Rectangle({surface.a.x() + kMargin, front + r + kMargin},
-                                                        {surface.b.x() - kMargin, front + r + distance - kMargin}));
+
+  const RoundedSegment& Surface() const { return profile.parts.front(); }
+
+  CaptureRegion RegionOn(double distance, const ThetaInterval& theta) const {
+    Require(std::isfinite(distance) && distance >= 0, "the sweep distance must be finite and >= 0");
+    CaptureRegion result;
+    result.aperture = aperture;
+    result.distance = distance;
+    if (!box) {
+      // The disk centres over the flat front, from first contact to d further out.
+      const double front = Surface().a.y() + Surface().radius, r = shape.radius();
+      if (distance > 2 * kMargin) {
+        result.region = SlicedRegion::FullCircle(PolygonSet::Rectangle(
+            {Surface().a.x() + kMargin, front + r + kMargin}, {Surface().b.x() - kMargin, front + r + distance - kMargin}));
+      }
+      result.tolerance = 0;
+      result.method = "closed form (a disk over a flat face translates with it)";
+      return result;
+    }
+    const BoxCaptureOptions o = options.box ? *options.box : BoxCaptureOptions{};
+    Require(distance <= o.max_travel_after_contact,
+            "box sweep regions hold for sweeps up to max_travel_after_contact = " +
+                std::to_string(o.max_travel_after_contact) + " m, asked for " + std::to_string(distance) + " m");
+    std::vector<Slice> out;
+    for (const ThetaInterval& t : UniformSlicing(options.slices, false)) {
+      if (t.lo <= theta.hi && theta.lo <= t.hi) out.push_back({t, box->Region(t, distance)});
+    }
+    result.region = SlicedRegion(std::move(out));
+    result.tolerance = std::max(o.x_resolution, o.y_tolerance) + box->capture().SimulationMargin();
+    result.method = "boundary tracing with the simulator (kept on the surface at every parameter extreme)";
+    return result;
+  }
+};
+
+SweepCapture::SweepCapture(const ObjectShape& shape, const HandGeometry& hand, double aperture,
+                           const PushParameterRanges& ranges, const CaptureOptions& options)
+    : impl_(std::make_unique<Impl>(shape, hand, aperture, ranges, options)) {}
+SweepCapture::~SweepCapture() = default;
+SweepCapture::SweepCapture(SweepCapture&&) noexcept = default;
+SweepCapture& SweepCapture::operator=(SweepCapture&&) noexcept = default;
+
+CaptureRegion SweepCapture::Region(double distance) const { return impl_->RegionOn(distance, ThetaInterval{}); }
+
+CaptureRegion SweepCapture::RegionOver(double distance, const ThetaInterval& theta) const {
+  return impl_->RegionOn(distance, theta);
 }
 
-std::vector<UncertaintyAlongPush> UncertaintyDuringSweepOuter(const SlicedRegion& uncertainty_in_sweep,
-                                                              const ObjectShape& shape, double distance, int steps,
-                                                              double tolerance) {
-  RequireCylinder(shape, "UncertaintyDuringSweepOuter");
-  if (steps < 1) throw std::invalid_argument("UncertaintyDuringSweepOuter: steps must be >= 1");
-  if (!(std::isfinite(tolerance) && tolerance > 0)) {
-    throw std::invalid_argument("UncertaintyDuringSweepOuter: tolerance must be finite and > 0");
-  }
-  const double r = shape.radius();
+long long SweepCapture::Simulations() const { return impl_->box ? impl_->box->Simulations() : 0; }
+
+std::vector<UncertaintyAlongPush> SweepCapture::UncertaintyDuring(const SlicedRegion& uncertainty_in_sweep,
+                                                                  double distance, int steps, double tolerance) const {
+  Require(std::isfinite(distance) && distance >= 0, "the sweep distance must be finite and >= 0");
+  Require(steps >= 1, "steps must be >= 1");
+  Require(std::isfinite(tolerance) && tolerance > 0, "tolerance must be finite and > 0");
+  const ObjectShape& shape = impl_->shape;
   const geometry::Box2d extent = uncertainty_in_sweep.Projection().Bounds();
+  // Untouched poses certainly do not overlap the surface: a footprint's inscribed disk may not
+  // reach into it.
+  const double inradius = std::min(shape.size_x(), shape.size_y()) / 2;
+  const SlicedRegion penetrating = SlicedRegion::FullCircle(impl_->profile.DilatedInner(inradius));
+  // Where touched objects travel, and from which travel on they can be there.
+  SlicedRegion band;
+  const double reach = impl_->box ? shape.BoundingRadius() : shape.radius();
+  if (!impl_->box) {
+    const double r = shape.radius();
+    band = SlicedRegion::FullCircle(PolygonSet::Rectangle({extent.min.x(), r - tolerance}, {extent.max.x(), r + tolerance}));
+  } else {
+    std::vector<Slice> slices;
+    for (const ThetaInterval& t : UniformSlicing(impl_->options.slices, false)) {
+      slices.push_back({t, impl_->box->capture().ContactBandOuter(t, tolerance)});
+    }
+    band = SlicedRegion(std::move(slices));
+  }
   std::vector<UncertaintyAlongPush> along;
   for (int k = 0; k <= steps; ++k) {
     const double travel = k == steps ? distance : distance * k / steps;
-    // Untouched poses have moved by -travel relative to the surface; touched ones ride on it
-    // at y = R with their x unchanged (the flat front pushes straight).
-    SlicedRegion region = uncertainty_in_sweep.Translated(Vec2(0, -travel));
-    const PolygonSet in_front = PolygonSet::Rectangle({extent.min.x() - 1, r}, {extent.max.x() + 1, extent.max.y() + 1});
-    region = region.Intersection(SlicedRegion::FullCircle(in_front));
-    if (!extent.IsEmpty() && extent.min.y() - travel <= r + tolerance) {
-      region = region.Union(SlicedRegion::FullCircle(
-          PolygonSet::Rectangle({extent.min.x(), r - tolerance}, {extent.max.x(), r + tolerance})));
-    }
+    SlicedRegion region = uncertainty_in_sweep.Translated(Vec2(0, -travel)).Difference(penetrating);
+    if (!extent.IsEmpty() && extent.min.y() - travel <= reach + tolerance) region = region.Union(band);
     along.push_back({travel, std::move(region)});
   }
   return along;

@@ -5,36 +5,67 @@
 /// wrist link (HandGeometry::SweepProfile): in the sweep frame (+y the sweep direction) a capsule
 /// whose flat front lies on y = 0 between x = -(finger_length - finger_radius) and
 /// x = wrist_length. A sweep needs no minimum distance; its capture region guarantees that the
-/// object is not lost round an end of the sweeping surface while it is pushed.
+/// object is touched within the sweep distance and not lost round an end of the sweeping surface.
 ///
 /// Cylinders (disk footprint, COF at the centre): a disk whose centre lies over the flat front
 /// meets it head-on, and the contact normal of a flat face is the push direction wherever the
 /// disk touches it, so the disk translates with the surface for any friction and pressure and
 /// never moves sideways: those poses, from first contact (y = R) up to y = R + d, are captured.
 /// Disks reaching the rounded ends slide outwards and are left out (inner bound).
+///
+/// Boxes: traced with the simulator (BoxCapture with PushAction::kSweep): the poses in front of
+/// the surface that it touches within d and that are still being pushed, at every parameter
+/// extreme, max_travel_after_contact (0.3 m by default) after first contact; so sweeps up to that
+/// long. A box pushed at a corner turns towards a face flush with the surface and may drift
+/// sideways meanwhile (slowly, at high friction and a large c), so poses near the ends are
+/// left out.
 
+#include <memory>
 #include <vector>
 
 #include "regions/capture_region.hpp"
 #include "regions/hand_profile.hpp"
 #include "regions/object_shape.hpp"
+#include "regions/parameter_ranges.hpp"
 #include "regions/sliced_region.hpp"
 
 namespace pushgrasp::regions {
 
-/// Inner bound of the sweep capture region for a sweep of distance d, sweep frame. Throws
-/// std::invalid_argument for non-cylinders (boxes need the simulator: not yet), a bad aperture
-/// or d < 0.
-SlicedRegion SweepCaptureRegionInner(const ObjectShape& shape, const HandGeometry& hand, double aperture,
-                                     double distance);
+/// Sweep capture regions of one object by the hand, in the sweep frame, for any sweep distance.
+/// The sweep profile does not depend on the aperture; it only has to be one the hand can take.
+/// Box traces are cached as in PushGraspCapture (not thread-safe).
+class SweepCapture {
+ public:
+  /// Throws std::invalid_argument for bad sizes, an aperture the hand cannot take, bad ranges
+  /// or options.
+  SweepCapture(const ObjectShape& shape, const HandGeometry& hand, double aperture, const PushParameterRanges& ranges,
+               const CaptureOptions& options = {});
+  ~SweepCapture();
+  SweepCapture(SweepCapture&&) noexcept;
+  SweepCapture& operator=(SweepCapture&&) noexcept;
 
-/// Outer bounds of the object's poses during a sweep of distance d for an object whose
-/// uncertainty region U (outer bound, sweep frame) lies in the sweep capture region: after travel
-/// s, U moved by -s (not yet touched) clipped to the poses in front of the surface, united with
-/// the band along the surface where touched objects travel (y in [R, R + tolerance], x over U's
-/// extent). steps + 1 samples s = k d / steps; `tolerance` thickens the contact line.
-std::vector<UncertaintyAlongPush> UncertaintyDuringSweepOuter(const SlicedRegion& uncertainty_in_sweep,
-                                                              const ObjectShape& shape, double distance, int steps,
-                                                              double tolerance = 1e-4);
+  /// Inner bound of the sweep capture region for sweep distance d >= 0 (boxes: d <= the tracing
+  /// options' max_travel_after_contact, else std::invalid_argument), every slice.
+  CaptureRegion Region(double distance) const;
+  /// The same on the slices overlapping `theta` only.
+  CaptureRegion RegionOver(double distance, const ThetaInterval& theta) const;
+
+  /// Outer bounds of the object's poses during a sweep of distance d, for an object whose
+  /// uncertainty region U (outer bound, sweep frame) lies in the sweep capture region: after
+  /// travel s, U moved by -s (not yet touched) less the poses that certainly penetrate the
+  /// surface, united with the band where touched objects travel, `tolerance` thick. Cylinders
+  /// ride at y = R with their x unchanged (a band over U's x extent, full circle); boxes may
+  /// turn and drift while they settle, so their band is every pose touching the surface, at
+  /// every orientation (BoxCapture::ContactBandOuter). steps + 1 samples s = k d / steps.
+  std::vector<UncertaintyAlongPush> UncertaintyDuring(const SlicedRegion& uncertainty_in_sweep, double distance,
+                                                      int steps, double tolerance = 1e-4) const;
+
+  /// Simulations run so far for box traces (0 for cylinders).
+  long long Simulations() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
 
 }  // namespace pushgrasp::regions

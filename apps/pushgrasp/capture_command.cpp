@@ -11,8 +11,10 @@
 #include "apps/pushgrasp/cli.hpp"
 #include "apps/pushgrasp/drawing.hpp"
 #include "planner/hand_file.hpp"
+#include "regions/box_capture.hpp"
 #include "regions/capture_region.hpp"
 #include "regions/push_simulator.hpp"
+#include "regions/sweep_capture.hpp"
 
 namespace pushgrasp::apps {
 
@@ -24,11 +26,13 @@ using regions::ObjectShape;
 
 constexpr double kPictureWidthPx = 900.0;
 constexpr double kPictureMargin = 0.05;
-/// Drawn trajectories start this far below the region's top at their x.
-constexpr double kStartBelowTop = 1e-3;
+/// Drawn trajectories start this far inside the region's top at their x (push-grasps: the
+/// longest funnel) or its bottom (sweeps: pushed the whole distance).
+constexpr double kStartInside = 1e-3;
 
 /// Everything RunCapture needs, validated: a bad value is a UsageError naming the option.
 struct CaptureSetup {
+  bool sweep = false;
   ObjectShape shape;
   regions::HandGeometry hand;
   regions::PushParameterRanges ranges;
@@ -42,6 +46,9 @@ void RequireRange(const std::vector<double>& range, const std::string& option) {
 }
 
 CaptureSetup Setup(const CaptureArguments& args) {
+  if (args.action != "push-grasp" && args.action != "sweep") {
+    throw UsageError("--action must be push-grasp or sweep, got '" + args.action + "'");
+  }
   const bool cylinder = args.cylinder_radius != 0, box = !args.box_size.empty();
   if (cylinder == box) throw UsageError("give exactly one object: --cylinder RADIUS or --box SX SY");
   auto positive = [](double v, const std::string& what) {
@@ -58,10 +65,15 @@ CaptureSetup Setup(const CaptureArguments& args) {
   if (!(std::isfinite(args.distance) && args.distance >= 0)) {
     throw UsageError("--distance must be a finite number >= 0, got " + General(args.distance));
   }
+  if (args.action == "sweep" && box && args.distance > regions::BoxCaptureOptions{}.max_travel_after_contact) {
+    throw UsageError("--distance: box sweep regions are traced for sweeps up to " +
+                     General(regions::BoxCaptureOptions{}.max_travel_after_contact) + " m, got " + General(args.distance));
+  }
   positive(args.tolerance, "--tolerance");
   RequireRange(args.mu, "--mu");
   if (!args.c.empty()) RequireRange(args.c, "--c");
-  CaptureSetup setup{cylinder ? ObjectShape::Cylinder(args.cylinder_radius, args.height)
+  CaptureSetup setup{args.action == "sweep",
+                     cylinder ? ObjectShape::Cylinder(args.cylinder_radius, args.height)
                               : ObjectShape::Box(args.box_size[0], args.box_size[1], args.height),
                      planner::LoadHand(args.hand), {}, {}};
   setup.ranges = regions::PushParameterRanges::Defaults(setup.shape);
@@ -89,21 +101,33 @@ struct Trajectory {
   regions::SimulationResult result;
 };
 
-/// A few starts spread across the drawn slice just below its top, simulated at the slowest
-/// sliding extreme (mu_hi, c_hi).
+regions::PusherProfile Pusher(const CaptureSetup& setup, double aperture) {
+  return setup.sweep ? setup.hand.SweepProfile(aperture) : setup.hand.PushGraspProfile(aperture);
+}
+
+/// Whether a drawn trajectory did what the action promises: captured in the hand, or (a sweep)
+/// touched and still being pushed at the end.
+bool Succeeded(const CaptureSetup& setup, const regions::SimulationResult& r) {
+  return setup.sweep ? r.outcome == regions::PushOutcome::kMaxTravel && std::isfinite(r.first_contact_travel)
+                     : r.outcome == regions::PushOutcome::kCaptured;
+}
+
+/// A few starts spread across the drawn slice just inside its top (sweeps: its bottom),
+/// simulated at the slowest sliding extreme (mu_hi, c_hi).
 std::vector<Trajectory> SimulateTrajectories(const CaptureSetup& setup, const CaptureArguments& args,
                                              const regions::Slice& slice) {
   std::vector<Trajectory> trajectories;
   const geometry::Box2d box = slice.xy.Bounds();
-  const regions::PusherProfile profile = setup.hand.PushGraspProfile(args.aperture);
+  const regions::PusherProfile profile = Pusher(setup, args.aperture);
   for (int k = 0; k < args.trajectories; ++k) {
     const double x = box.min.x() + box.Size().x() * (k + 0.5) / args.trajectories;
     const geometry::PolygonSet column =
         slice.xy.Intersection(geometry::PolygonSet::Rectangle({x - 1e-6, box.min.y() - 1}, {x + 1e-6, box.max.y() + 1}));
     if (column.IsEmpty()) continue;
     const double theta = (slice.theta.lo + slice.theta.hi) / 2;
-    const regions::SimulatedPose start{0, x, std::max(column.Bounds().min.y(), column.Bounds().max.y() - kStartBelowTop),
-                                       setup.shape.IsRotationallySymmetric() ? 0.0 : theta};
+    const double lo = column.Bounds().min.y(), hi = column.Bounds().max.y();
+    const double y = setup.sweep ? std::min(hi, lo + kStartInside) : std::max(lo, hi - kStartInside);
+    const regions::SimulatedPose start{0, x, y, setup.shape.IsRotationallySymmetric() ? 0.0 : theta};
     regions::SimulationOptions options;
     options.max_travel = args.distance + 0.02;
     trajectories.push_back({start, regions::SimulatePush(setup.shape, start, profile,
@@ -113,7 +137,7 @@ std::vector<Trajectory> SimulateTrajectories(const CaptureSetup& setup, const Ca
 }
 
 Json CaptureJson(const CaptureArguments& args, const CaptureSetup& setup, const regions::CaptureRegion& capture,
-                 const std::vector<Trajectory>& trajectories, double milliseconds, int simulations) {
+                 const std::vector<Trajectory>& trajectories, double milliseconds, long long simulations) {
   const ObjectShape& shape = setup.shape;
   const bool box = shape.kind() == ObjectShape::Kind::kBox;
   Json slices = Json::array();
@@ -126,13 +150,17 @@ Json CaptureJson(const CaptureArguments& args, const CaptureSetup& setup, const 
   for (const Trajectory& t : trajectories) {
     drawn.push_back({{"start", {t.start.x, t.start.y, t.start.theta}},
                      {"outcome", regions::ToString(t.result.outcome)},
+                     {"succeeded", Succeeded(setup, t.result)},
                      {"capture_travel", std::isfinite(t.result.capture_travel) ? Json(t.result.capture_travel) : Json(nullptr)}});
   }
   return {{"object", {{"type", box ? "box" : "cylinder"},
                       {"size", box ? Json{shape.size_x(), shape.size_y()} : Json{shape.radius()}},
                       {"description", shape.Describe()}}},
           {"hand", {{"file", args.hand}, {"name", setup.hand.name}}},
-          {"frame", "hand: origin at the palm centre, +y the push direction, x lateral; poses of the object centre"},
+          {"action", args.action},
+          {"frame", setup.sweep ? "sweep: +y the sweep direction (the hand's +x), origin where the hand's outer side meets "
+                                  "the palm line; poses of the object centre"
+                                : "hand: origin at the palm centre, +y the push direction, x lateral; poses of the object centre"},
           {"aperture", capture.aperture},
           {"distance", capture.distance},
           {"parameters", {{"mu", {setup.ranges.mu_lo, setup.ranges.mu_hi}},
@@ -158,7 +186,7 @@ geometry::SvgDocument DrawCapture(const CaptureArguments& args, const CaptureSet
   const SvgStyle start = Style("none", 1.0, "#1f77b4", 1.0, "4 3");
   const SvgStyle end = Style("#1f77b4", 0.15, "#0d3d66", 1.2);
   const SvgStyle arrow = Style("none", 1.0, "#555555", 1.4, "6 4");
-  const regions::PusherProfile profile = setup.hand.PushGraspProfile(args.aperture);
+  const regions::PusherProfile profile = Pusher(setup, args.aperture);
   DrawProfile(profile, [](const Vec2& p) { return p; }, hand, svg);
   if (slice) svg.AddPolygons(slice->xy.ToDoubles(), region);
   for (const Trajectory& t : trajectories) {
@@ -172,9 +200,11 @@ geometry::SvgDocument DrawCapture(const CaptureArguments& args, const CaptureSet
   // The push direction, below the palm: a dashed shaft and a head.
   svg.AddPolyline({Vec2(0, -0.04), Vec2(0, -0.012)}, arrow, false);
   svg.AddPolygons({{{Vec2(0, -0.006), Vec2(-0.003, -0.013), Vec2(0.003, -0.013)}, {}}}, Style("#555555", 1.0, "#555555", 1.0));
-  svg.AddText(Vec2(0.006, -0.03), "push direction (+y)", 11, "#555555");
-  svg.AddLegendEntry("hand at aperture " + General(args.aperture) + " m", hand);
-  svg.AddLegendEntry("capture region, inner bound" +
+  svg.AddText(Vec2(0.006, -0.03), setup.sweep ? "sweep direction (+y)" : "push direction (+y)", 11, "#555555");
+  svg.AddLegendEntry(setup.sweep ? "sweeping side of the hand (fingertip to wrist end)"
+                                 : "hand at aperture " + General(args.aperture) + " m",
+                     hand);
+  svg.AddLegendEntry(std::string(setup.sweep ? "sweep " : "") + "capture region, inner bound" +
                          (setup.shape.IsRotationallySymmetric() || !slice
                               ? std::string()
                               : " for theta in [" + Fixed(slice->theta.lo, 3) + ", " + Fixed(slice->theta.hi, 3) + "]") +
@@ -183,9 +213,11 @@ geometry::SvgDocument DrawCapture(const CaptureArguments& args, const CaptureSet
   svg.AddLegendEntry("simulated start at mu " + General(setup.ranges.mu_hi) + ", c " + General(setup.ranges.c_hi) + " m",
                      start);
   svg.AddLegendEntry("centre's path", path);
-  svg.AddLegendEntry("pose at capture", end);
+  svg.AddLegendEntry(setup.sweep ? "pose at the end of the sweep" : "pose at capture", end);
   ReserveLegendBand(5, kPictureWidthPx, kPictureMargin, svg);
-  svg.SetTitle("C(a = " + General(args.aperture) + " m, d = " + General(args.distance) + " m) of a " +
+  svg.SetTitle((setup.sweep ? "Sweep capture region (d = " + General(args.distance) + " m)"
+                            : "C(a = " + General(args.aperture) + " m, d = " + General(args.distance) + " m)") +
+               " of a " +
                setup.shape.Describe() + ", mu in [" + General(setup.ranges.mu_lo) + ", " +
                General(setup.ranges.mu_hi) + "]");
   return svg;
@@ -202,11 +234,14 @@ CLI::App* RegisterCapture(CLI::App& app, CaptureArguments& args) {
       "ranges (an inner bound). Cylinders: exact closed form, certified to --tolerance. Boxes: traced with the\n"
       "simulator per theta slice (seconds). Example:\n"
       "  pushgrasp capture --cylinder 0.033 --aperture 0.16 --distance 0.15 --svg out/capture.svg\n\n"
+      "--action sweep gives the sweep capture region instead (paper, Fig. 5c): the poses a sweep of distance d with\n"
+      "the outer side of the hand touches and keeps on its surface (sweep frame: +y the sweep direction).\n\n"
       "Exit codes: 0 ok; 2 bad arguments or a bad hand file; 1 an internal error or an unwritable output.");
   capture->add_option("--cylinder", args.cylinder_radius, "a cylinder of this radius (m)")->type_name("R");
   capture->add_option("--box", args.box_size, "a box with these side lengths (m)")->expected(2)->type_name("SX SY");
   capture->add_option("--height", args.height, "object height (m); does not change the region")->capture_default_str();
   capture->add_option("--hand", args.hand, "hand description file (YAML)")->capture_default_str()->type_name("PATH");
+  capture->add_option("--action", args.action, "push-grasp (hand frame) or sweep (sweep frame)")->capture_default_str();
   capture->add_option("--aperture", args.aperture, "hand aperture a (m): distance between the finger axes")->required();
   capture->add_option("--distance", args.distance, "push distance d (m)")->required();
   capture->add_option("--mu", args.mu, "pusher-object friction range")->expected(2)->type_name("LO HI")->capture_default_str();
@@ -225,32 +260,38 @@ int RunCapture(const CaptureArguments& args, std::ostream& out) {
   if (args.slices < 1 || args.slices > 720) throw UsageError("--slices must be in [1, 720]");
   if (args.trajectories < 0 || args.trajectories > 50) throw UsageError("--trajectories must be in [0, 50]");
   std::optional<CaptureSetup> setup;
-  std::optional<regions::PushGraspCapture> capture;
+  std::optional<regions::PushGraspCapture> push_grasp;
+  std::optional<regions::SweepCapture> sweep;
   try {
     setup = Setup(args);
-    capture.emplace(setup->shape, setup->hand, args.aperture, setup->ranges, setup->options);
+    if (setup->sweep) {
+      sweep.emplace(setup->shape, setup->hand, args.aperture, setup->ranges, setup->options);
+    } else {
+      push_grasp.emplace(setup->shape, setup->hand, args.aperture, setup->ranges, setup->options);
+    }
   } catch (const std::invalid_argument& e) {
     throw UsageError(e.what());
   }
   const auto t0 = std::chrono::steady_clock::now();
-  const regions::CaptureRegion region = capture->Region(args.distance);
+  const regions::CaptureRegion region = sweep ? sweep->Region(args.distance) : push_grasp->Region(args.distance);
   const double milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  const long long simulations = sweep ? sweep->Simulations() : push_grasp->Simulations();
   const regions::Slice* slice = DrawnSlice(region.region, args.theta);
   const std::vector<Trajectory> trajectories = slice ? SimulateTrajectories(*setup, args, *slice) : std::vector<Trajectory>{};
   const geometry::SvgDocument svg = DrawCapture(args, *setup, region, slice, trajectories);
   const std::vector<OutputFile> files = {
-      {args.json, JsonFileText(CaptureJson(args, *setup, region, trajectories, milliseconds, capture->Simulations()))},
+      {args.json, JsonFileText(CaptureJson(args, *setup, region, trajectories, milliseconds, simulations))},
       {args.svg, svg.ToString()}};
   WriteFilesAtomically(files);
   int captured = 0;
-  for (const Trajectory& t : trajectories) captured += t.result.outcome == regions::PushOutcome::kCaptured;
-  out << "capture region of " << setup->shape.Describe() << " by '" << setup->hand.name << "' at aperture "
+  for (const Trajectory& t : trajectories) captured += Succeeded(*setup, t.result);
+  out << (setup->sweep ? "sweep capture region of " : "capture region of ") << setup->shape.Describe() << " by '" << setup->hand.name << "' at aperture "
       << General(args.aperture) << " m, push " << General(args.distance) << " m\n"
       << "  method: " << region.method << "\n"
       << "  " << Count(static_cast<int>(region.region.slices().size()), "slice") << ", measure "
       << General(region.region.Measure()) << " m^2 rad, tolerance " << General(region.tolerance * 1e3) << " mm, "
       << Fixed(milliseconds, 1) << " ms\n"
-      << "  drawn trajectories captured: " << captured << " of " << trajectories.size() << "\n";
+      << (setup->sweep ? "  drawn trajectories kept on the surface: " : "  drawn trajectories captured: ") << captured << " of " << trajectories.size() << "\n";
   PrintWritten(files, out);
   return kExitOk;
 }

@@ -1,8 +1,9 @@
 #pragma once
-/// `pushgrasp capture (--cylinder R | --box SX SY) --aperture A --distance D [...]`: the
-/// push-grasp capture region C(a, d) of one object by a hand (regions::PushGraspCapture), as
-/// JSON (slices with polygon vertices in the hand frame, parameters, tolerance) and an SVG drawn
-/// like the paper's Fig. 4b (hand, region, a few simulated trajectories).
+/// `pushgrasp capture (--cylinder R | --box SX SY) --aperture A --distance D [--action sweep]
+/// [...]`: the push-grasp capture region C(a, d) of one object by a hand
+/// (regions::PushGraspCapture, hand frame), or the sweep capture region (regions::SweepCapture,
+/// sweep frame), as JSON (slices with polygon vertices, parameters, tolerance) and an SVG drawn
+/// like the paper's Fig. 4b / 5c (pusher, region, a few simulated trajectories).
 
 #include <ostream>
 #include <string>
@@ -17,6 +18,7 @@ struct CaptureArguments {
   std::vector<double> box_size;     ///< {sx, sy} selects a box
   double height = 0.12;             ///< object height (m); does not change the region
   std::string hand = "data/hands/barrett.yaml";
+  std::string action = "push-grasp";  ///< "push-grasp" or "sweep"
   double aperture = 0;
   double distance = 0;
   std::vector<double> mu = {0.0, 1.0};  ///< [lo, hi]

@@ -17,6 +17,7 @@
 #include "apps/pushgrasp/cli.hpp"
 #include "planner/hand_file.hpp"
 #include "regions/capture_region.hpp"
+#include "regions/sweep_capture.hpp"
 
 namespace pushgrasp::apps {
 namespace {
@@ -80,6 +81,22 @@ TEST_F(CaptureCommandTest, CylinderRegionIsWrittenAsTheLibraryComputesIt) {
   EXPECT_TRUE(fs::file_size(Svg()) > 1000);
 }
 
+TEST_F(CaptureCommandTest, CylinderSweepRegionIsWrittenInTheSweepFrame) {
+  ASSERT_EQ(Run({"--cylinder", "0.033", "--aperture", "0.16", "--distance", "0.12", "--action", "sweep"}), kExitOk)
+      << err_.str();
+  std::ifstream in(Json());
+  const nlohmann::json json = nlohmann::json::parse(in);
+  EXPECT_EQ(json["action"], "sweep");
+  EXPECT_NE(json["frame"].get<std::string>().find("sweep"), std::string::npos);
+  const regions::ObjectShape can = regions::ObjectShape::Cylinder(0.033, 0.12);
+  const regions::SweepCapture expected(can, planner::LoadHand(Hand()), 0.16, regions::PushParameterRanges::Defaults(can));
+  ASSERT_EQ(json["slices"].size(), 1u);
+  EXPECT_NEAR(json["slices"][0]["area"].get<double>(), expected.Region(0.12).region.slices()[0].xy.Area(), 1e-12);
+  ASSERT_EQ(json["trajectories"].size(), 5u);
+  for (const auto& t : json["trajectories"]) EXPECT_TRUE(t["succeeded"].get<bool>());
+  EXPECT_NE(out_.str().find("sweep capture region"), std::string::npos);
+}
+
 TEST_F(CaptureCommandTest, BadInputGivesExitCode2AndWritesNothing) {
   const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
       {{"--cylinder", "-0.01", "--aperture", "0.16", "--distance", "0.1"}, "--cylinder must be a finite number > 0"},
@@ -93,6 +110,8 @@ TEST_F(CaptureCommandTest, BadInputGivesExitCode2AndWritesNothing) {
       {{"--cylinder", "0.033", "--aperture", "0.16", "--distance", "0.1", "--mu", "1", "0"}, "--mu needs"},
       {{"--cylinder", "0.033", "--aperture", "0.16", "--distance", "0.1", "--c", "0.01", "0.5"}, "bounding radius"},
       {{"--cylinder", "0.033", "--aperture", "0.16"}, "--distance is required"},
+      {{"--cylinder", "0.033", "--aperture", "0.16", "--distance", "0.1", "--action", "poke"}, "--action must be push-grasp or sweep"},
+      {{"--box", "0.1", "0.06", "--aperture", "0.16", "--distance", "0.4", "--action", "sweep"}, "sweeps up to 0.3 m"},
   };
   for (const auto& [args, message] : cases) {
     EXPECT_EQ(Run(args), kExitBadInput) << message;

@@ -184,12 +184,13 @@ TEST(CaptureSoundnessTest, CylinderSweepPosesStayInFrontAndInsideNu) {
   const PushParameterRanges ranges = PushParameterRanges::Defaults(can);
   const HandGeometry hand = Hand();
   const double d = 0.12;
-  const SlicedRegion region = SweepCaptureRegionInner(can, hand, 0.16, d);
+  const SweepCapture sweep(can, hand, 0.16, ranges);
+  const SlicedRegion region = sweep.Region(d).region;
   const PusherProfile profile = hand.SweepProfile(0.16);
   // U: a disk of positions inside the region; nu from it.
   const SlicedRegion u = SlicedRegion::FullCircle(PolygonSet::Disk({0.02, 0.09}, 0.02, 32, Bound::kOuter));
   ASSERT_TRUE(region.Contains(u));
-  const std::vector<UncertaintyAlongPush> nu = UncertaintyDuringSweepOuter(u, can, d, 12);
+  const std::vector<UncertaintyAlongPush> nu = sweep.UncertaintyDuring(u, d, 12);
   std::mt19937_64 rng(13);
   int failures = 0;
   std::string first_failure;
@@ -216,6 +217,97 @@ TEST(CaptureSoundnessTest, CylinderSweepPosesStayInFrontAndInsideNu) {
   }
   EXPECT_EQ(checked, 300 * static_cast<int>(nu.size()));
   EXPECT_EQ(outside, 0);
+}
+
+/// Simulates a sweep of `pose` at every extreme; returns a description of the first pose that
+/// the sweep does not touch within `distance` or that is lost before it ends, or "".
+std::string CheckSwept(const ObjectShape& shape, const PusherProfile& profile, const PushParameterRanges& ranges,
+                       const Pose& pose, double distance) {
+  SimulationOptions options;
+  options.record_trajectory = false;
+  options.max_travel = distance;
+  for (const PushParameters& params : ranges.Extremes()) {
+    const SimulationResult r = SimulatePush(shape, {0, pose.x, pose.y, pose.theta}, profile, params, options);
+    if (r.outcome != PushOutcome::kMaxTravel || !(r.first_contact_travel <= distance)) {
+      std::ostringstream why;
+      why << "pose (" << pose.x << ", " << pose.y << ", " << pose.theta << ") mu " << params.mu << " c " << params.c
+          << ": " << ToString(r.outcome) << " at travel " << r.final_pose.travel << ", first contact at "
+          << r.first_contact_travel;
+      return why.str();
+    }
+  }
+  return "";
+}
+
+TEST(CaptureSoundnessTest, BoxSweepPosesInsideAreTouchedAndKeptAtEveryExtreme) {
+  const ObjectShape box = ObjectShape::Box(0.10, 0.06, 0.20);
+  const PushParameterRanges ranges = PushParameterRanges::Defaults(box);
+  // Flush with the long side, near the diagonal, where a corner meets the surface first, and
+  // flush with the short side.
+  std::vector<Case> cases = {{0.16, 0.12, {0.0, 0.1}},
+                             {0.16, 0.25, {0.55, 0.65}},
+                             {0.16, 0.20, {1.0, 1.1}},
+                             {0.16, 0.08, {1.5, 1.6}}};
+  cases.resize(BoxCases(cases.size()));
+  const SweepCapture sweep(box, Hand(), 0.16, ranges);
+  const PusherProfile profile = Hand().SweepProfile(0.16);
+  std::mt19937_64 rng(15);
+  int simulated = 0, failures = 0;
+  std::string first_failure;
+  for (const Case& c : cases) {
+    const CaptureRegion region = sweep.RegionOver(c.distance, c.theta);
+    ASSERT_FALSE(region.region.IsEmpty()) << "theta from " << c.theta.lo;
+    for (const Pose& pose : SamplePoses(region.region, Samples() / static_cast<int>(cases.size()) + 1, rng)) {
+      const std::string failure = CheckSwept(box, profile, ranges, pose, c.distance);
+      ++simulated;
+      if (!failure.empty() && failures++ < 20) first_failure += failure + "\n";
+    }
+  }
+  EXPECT_GE(simulated, Samples());
+  EXPECT_EQ(failures, 0) << first_failure;
+}
+
+// The box sweep region reaches no further than the longest sweep it was traced for.
+TEST(CaptureSoundnessTest, BoxSweepRegionRefusesSweepsLongerThanItsTrace) {
+  const ObjectShape box = ObjectShape::Box(0.10, 0.06, 0.20);
+  const SweepCapture sweep(box, Hand(), 0.16, PushParameterRanges::Defaults(box));
+  EXPECT_THROW(sweep.RegionOver(0.31, {0.0, 0.1}), std::invalid_argument);
+  EXPECT_EQ(sweep.Simulations(), 0);
+}
+
+// nu along a box sweep (U moved until touched, then the band of poses touching the surface at
+// any orientation) holds every simulated pose at every sampled travel and extreme.
+TEST(CaptureSoundnessTest, BoxSweepNuHoldsSimulatedPosesAlongTheSweep) {
+  const ObjectShape box = ObjectShape::Box(0.10, 0.06, 0.20);
+  const PushParameterRanges ranges = PushParameterRanges::Defaults(box);
+  const HandGeometry hand = Hand();
+  const double d = 0.15;
+  const SweepCapture sweep(box, hand, 0.16, ranges);
+  const ThetaInterval theta{0.55, 0.65};
+  const SlicedRegion u({{theta, PolygonSet::Disk({0.02, 0.12}, 0.015, 32, Bound::kOuter)}});
+  ASSERT_TRUE(sweep.RegionOver(d, theta).region.Contains(u));
+  const std::vector<UncertaintyAlongPush> nu = sweep.UncertaintyDuring(u, d, 10);
+  const PusherProfile profile = hand.SweepProfile(0.16);
+  std::mt19937_64 rng(16);
+  int checked = 0, outside = 0;
+  std::string first;
+  for (const Pose& pose : SamplePoses(u, 250, rng)) {
+    for (const PushParameters& params : ranges.Extremes()) {
+      SimulationOptions options;
+      options.max_travel = d;
+      const SimulationResult r = SimulatePush(box, {0, pose.x, pose.y, pose.theta}, profile, params, options);
+      for (const UncertaintyAlongPush& step : nu) {
+        const SimulatedPose at = PoseAt(r, pose, step.travel);
+        ++checked;
+        if (!step.region.ContainsPose(at.x, at.y, at.theta) && outside++ == 0) {
+          first = "travel " + std::to_string(step.travel) + ": (" + std::to_string(at.x) + ", " + std::to_string(at.y) +
+                  ", " + std::to_string(at.theta) + ")";
+        }
+      }
+    }
+  }
+  EXPECT_EQ(checked, 250 * 4 * static_cast<int>(nu.size()));
+  EXPECT_EQ(outside, 0) << first;
 }
 
 /// Area of the true capture set on one slice, estimated on a dense lateral grid: a column at x is
