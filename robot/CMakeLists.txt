@@ -1,4 +1,25 @@
-# pushgrasp::robot — arm kinematics, collision queries and motion planning (robot issue).
-add_library(pushgrasp_robot INTERFACE)
+# pushgrasp::robot — the arm: URDF and meshes, kinematics, Embree penetration queries, OMPL arm
+# motion. Embree, assimp, urdfdom, tinyxml2 and OMPL stay inside this folder's .cpp files: the
+# headers expose Eigen and project types only.
+find_package(urdfdom REQUIRED)
+find_package(tinyxml2 REQUIRED)
+find_package(console_bridge REQUIRED)
+find_package(assimp REQUIRED)
+find_package(embree 3 REQUIRED)
+find_package(TBB REQUIRED)
+
+add_library(pushgrasp_robot
+  robot_model.cpp        # links, joints, validation
+  package_paths.cpp      # package:// URIs and relative mesh paths
+  mesh_loader.cpp        # assimp
+  primitive_meshes.cpp   # box, cylinder, sphere collision geometry
+  urdf_loader.cpp        # tinyxml2 (located errors) + urdfdom (the model)
+  kinematics.cpp         # chains, FK, Jacobians
+  inverse_kinematics.cpp # damped least squares, Cartesian paths
+  triangle_tests.cpp     # exact-enough narrow phase and the brute-force oracle
+  collision_world.cpp    # Embree
+)
 add_library(pushgrasp::robot ALIAS pushgrasp_robot)
-target_link_libraries(pushgrasp_robot INTERFACE pushgrasp::geometry)
+target_link_libraries(pushgrasp_robot
+  PUBLIC pushgrasp::geometry Eigen3::Eigen
+  PRIVATE urdfdom::urdfdom_model console_bridge::console_bridge tinyxml2::tinyxml2 assimp::assimp embree TBB::tbb pushgrasp_warnings)

@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config
   libcgal-dev libgmp-dev libmpfr-dev libeigen3-dev libembree-dev libompl-dev
-  liburdfdom-dev libassimp-dev librapidcheck-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
+  liburdfdom-dev libtinyxml2-dev libassimp-dev librapidcheck-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   libtbb-dev libboost-filesystem-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   librsvg2-bin

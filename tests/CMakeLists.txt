@@ -52,6 +52,18 @@ pushgrasp_test(regions_property_tests
   SOURCES property/regions/sliced_region_properties.cpp property/regions/pushing_model_properties.cpp
   LIBS pushgrasp::regions rapidcheck rapidcheck_gtest)
 
+# The robot: URDF and mesh loading, kinematics, Embree penetration queries against the oracle.
+pushgrasp_test(robot_unit_tests
+  SOURCES unit/robot/urdf_loader_test.cpp unit/robot/kinematics_test.cpp unit/robot/collision_world_test.cpp
+  LIBS pushgrasp::robot)
+target_compile_definitions(robot_unit_tests PRIVATE
+  PUSHGRASP_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+  PUSHGRASP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+
+pushgrasp_test(robot_property_tests
+  SOURCES property/robot/collision_properties.cpp
+  LIBS pushgrasp::robot rapidcheck rapidcheck_gtest)
+
 # Scene and hand file loading, region reports and the pushgrasp command line. Bad-input fixtures
 # live in tests/data; the data dir is also compiled in for runs outside ctest.
 pushgrasp_test(planner_unit_tests

@@ -1,0 +1,1 @@
+// Placeholder: filled in by the robot issue's work in progress.

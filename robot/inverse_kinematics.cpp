@@ -1,0 +1,148 @@
+#include "robot/inverse_kinematics.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <stdexcept>
+
+namespace pushgrasp::robot {
+
+namespace {
+
+void Require(bool ok, const std::string& message) {
+  if (!ok) throw std::invalid_argument(message);
+}
+
+bool Positive(double v) { return std::isfinite(v) && v > 0; }
+
+/// The 6-vector from the tool pose to the target: position error, then the rotation vector of
+/// target * current^-1 (both in the base frame).
+Eigen::Matrix<double, 6, 1> PoseError(const Eigen::Isometry3d& current, const Eigen::Isometry3d& target) {
+  Eigen::Matrix<double, 6, 1> e;
+  const Eigen::AngleAxisd turn(target.linear() * current.linear().transpose());
+  e << target.translation() - current.translation(), turn.angle() * turn.axis();
+  return e;
+}
+
+Eigen::VectorXd Clamped(const KinematicChain& chain, const Eigen::VectorXd& q) {
+  return q.cwiseMax(chain.Lower()).cwiseMin(chain.Upper());
+}
+
+}  // namespace
+
+void IkOptions::Validate() const {
+  Require(Positive(position_tolerance), "ik: position_tolerance must be > 0");
+  Require(Positive(orientation_tolerance), "ik: orientation_tolerance must be > 0");
+  Require(max_iterations >= 1, "ik: max_iterations must be >= 1");
+  Require(restarts >= 0, "ik: restarts must be >= 0");
+  Require(Positive(damping), "ik: damping must be > 0");
+  Require(Positive(max_step), "ik: max_step must be > 0");
+}
+
+void CartesianPathOptions::Validate() const {
+  Require(Positive(waypoint_spacing), "cartesian path: waypoint_spacing must be > 0");
+  Require(Positive(tolerance), "cartesian path: tolerance must be > 0");
+  Require(Positive(max_joint_step), "cartesian path: max_joint_step must be > 0");
+  Require(checks_between >= 0, "cartesian path: checks_between must be >= 0");
+  ik.Validate();
+}
+
+IkResult SolveIk(const KinematicChain& chain, const Eigen::Isometry3d& target, const Eigen::VectorXd& seed_q,
+                 const IkOptions& options) {
+  options.Validate();
+  Require(seed_q.size() == chain.Dof(), "ik: the seed has " + std::to_string(seed_q.size()) + " values, the chain " +
+                                            std::to_string(chain.Dof()) + " joints");
+  std::mt19937_64 rng(options.seed);
+  auto random_start = [&] {
+    Eigen::VectorXd q(chain.Dof());
+    for (int k = 0; k < chain.Dof(); ++k) {
+      const double lo = std::isfinite(chain.Lower()[k]) ? chain.Lower()[k] : -M_PI;
+      const double hi = std::isfinite(chain.Upper()[k]) ? chain.Upper()[k] : M_PI;
+      q[k] = std::uniform_real_distribution<double>(lo, hi)(rng);
+    }
+    return q;
+  };
+  IkResult best;
+  double best_score = INFINITY;
+  const Eigen::Matrix<double, 6, 6> damping =
+      options.damping * options.damping * Eigen::Matrix<double, 6, 6>::Identity();
+  for (int attempt = 0; attempt <= options.restarts; ++attempt) {
+    Eigen::VectorXd q = Clamped(chain, attempt == 0 ? seed_q : random_start());
+    for (int iteration = 0; iteration <= options.max_iterations; ++iteration) {
+      const Eigen::Matrix<double, 6, 1> e = PoseError(chain.ToolPose(q), target);
+      const double position = e.head<3>().norm(), orientation = e.tail<3>().norm();
+      // Score in metres, a radian counted as 0.1 m (the hand's size), to keep the best try.
+      const double score = position + 0.1 * orientation;
+      if (score < best_score) {
+        best_score = score;
+        best.q = q;
+        best.position_error = position;
+        best.orientation_error = orientation;
+      }
+      if (position <= options.position_tolerance && orientation <= options.orientation_tolerance) {
+        best.success = true;
+        best.attempts = attempt + 1;
+        return best;
+      }
+      if (iteration == options.max_iterations) break;
+      ++best.iterations;
+      const Matrix6Xd j = chain.Jacobian(q);
+      Eigen::VectorXd dq = j.transpose() * (j * j.transpose() + damping).ldlt().solve(e);
+      const double largest = dq.cwiseAbs().maxCoeff();
+      if (largest > options.max_step) dq *= options.max_step / largest;
+      q = Clamped(chain, q + dq);
+    }
+  }
+  best.attempts = options.restarts + 1;
+  return best;
+}
+
+CartesianPath StraightLinePath(const KinematicChain& chain, const Eigen::VectorXd& q_start, const Vec3& direction,
+                               double distance, const CartesianPathOptions& options) {
+  options.Validate();
+  Require(std::isfinite(distance) && distance >= 0, "cartesian path: distance must be finite and >= 0");
+  Require(direction.allFinite() && direction.norm() > 1e-12, "cartesian path: direction must be a non-zero vector");
+  Require(chain.WithinLimits(q_start), "cartesian path: q_start is outside the joint limits");
+  const Vec3 u = direction.normalized();
+  const Eigen::Isometry3d start = chain.ToolPose(q_start);
+  CartesianPath path;
+  path.waypoints.push_back(q_start);
+  // How far a hand pose is from the segment and from the start orientation.
+  auto deviation = [&](const Eigen::Isometry3d& pose) {
+    const Vec3 offset = pose.translation() - start.translation();
+    const double along = std::clamp(offset.dot(u), 0.0, distance);
+    return std::make_pair((offset - along * u).norm(), Eigen::AngleAxisd(pose.linear() * start.linear().transpose()).angle());
+  };
+  const int segments = std::max(1, static_cast<int>(std::ceil(distance / options.waypoint_spacing - 1e-9)));
+  for (int k = 1; k <= segments; ++k) {
+    Eigen::Isometry3d target = start;
+    target.translation() += distance * k / segments * u;
+    const Eigen::VectorXd& previous = path.waypoints.back();
+    const IkResult ik = SolveIk(chain, target, previous, options.ik);
+    const std::string where = "waypoint " + std::to_string(k) + " of " + std::to_string(segments);
+    if (!ik.success) {
+      path.failure = where + ": no IK solution near the previous waypoint (" +
+                     std::to_string(ik.position_error * 1e3) + " mm off)";
+      return path;
+    }
+    if ((ik.q - previous).cwiseAbs().maxCoeff() > options.max_joint_step) {
+      path.failure = where + ": a joint would jump by more than " + std::to_string(options.max_joint_step);
+      return path;
+    }
+    for (int c = 0; c <= options.checks_between + 1; ++c) {
+      const double t = static_cast<double>(c) / (options.checks_between + 1);
+      const auto [off, turn] = deviation(chain.ToolPose((1 - t) * previous + t * ik.q));
+      path.max_deviation = std::max(path.max_deviation, off);
+      path.max_turn = std::max(path.max_turn, turn);
+      if (off > options.tolerance || turn > options.tolerance) {
+        path.failure = where + ": the hand leaves the segment between waypoints";
+        return path;
+      }
+    }
+    path.waypoints.push_back(ik.q);
+  }
+  path.success = true;
+  return path;
+}
+
+}  // namespace pushgrasp::robot
