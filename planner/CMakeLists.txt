@@ -4,10 +4,11 @@ add_library(pushgrasp_planner
   yaml_reader.cpp
   scene.cpp
   hand_file.cpp
+  robot_file.cpp
   simulation_file.cpp
   region_report.cpp
 )
 add_library(pushgrasp::planner ALIAS pushgrasp_planner)
 target_link_libraries(pushgrasp_planner
-  PUBLIC pushgrasp::regions
+  PUBLIC pushgrasp::regions pushgrasp::robot
   PRIVATE yaml-cpp pushgrasp_warnings)

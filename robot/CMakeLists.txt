@@ -7,6 +7,13 @@ find_package(console_bridge REQUIRED)
 find_package(assimp REQUIRED)
 find_package(embree 3 REQUIRED)
 find_package(TBB REQUIRED)
+find_package(ompl REQUIRED)
+
+# OMPL exports no target: wrap its variables, with SYSTEM includes (its headers warn under
+# -Wpedantic). It links libboost_filesystem.so (libboost-filesystem-dev).
+add_library(pushgrasp_ompl INTERFACE)
+target_include_directories(pushgrasp_ompl SYSTEM INTERFACE ${OMPL_INCLUDE_DIRS})
+target_link_libraries(pushgrasp_ompl INTERFACE ${OMPL_LIBRARIES})
 
 add_library(pushgrasp_robot
   robot_model.cpp        # links, joints, validation
@@ -18,8 +25,9 @@ add_library(pushgrasp_robot
   inverse_kinematics.cpp # damped least squares, Cartesian paths
   triangle_tests.cpp     # exact-enough narrow phase and the brute-force oracle
   collision_world.cpp    # Embree
+  motion_planner.cpp     # OMPL RRT-Connect (GoTo)
 )
 add_library(pushgrasp::robot ALIAS pushgrasp_robot)
 target_link_libraries(pushgrasp_robot
   PUBLIC pushgrasp::geometry Eigen3::Eigen
-  PRIVATE urdfdom::urdfdom_model console_bridge::console_bridge tinyxml2::tinyxml2 assimp::assimp embree TBB::tbb pushgrasp_warnings)
+  PRIVATE urdfdom::urdfdom_model console_bridge::console_bridge tinyxml2::tinyxml2 assimp::assimp embree TBB::tbb pushgrasp_ompl pushgrasp_warnings)

@@ -64,33 +64,61 @@ IkResult SolveIk(const KinematicChain& chain, const Eigen::Isometry3d& target, c
   };
   IkResult best;
   double best_score = INFINITY;
-  const Eigen::Matrix<double, 6, 6> damping =
-      options.damping * options.damping * Eigen::Matrix<double, 6, 6>::Identity();
+  // Score in metres, a radian counted as 0.1 m (the hand's size), to keep the best try.
+  auto score_of = [](const Eigen::Matrix<double, 6, 1>& e) { return e.head<3>().norm() + 0.1 * e.tail<3>().norm(); };
   for (int attempt = 0; attempt <= options.restarts; ++attempt) {
     Eigen::VectorXd q = Clamped(chain, attempt == 0 ? seed_q : random_start());
+    Eigen::Matrix<double, 6, 1> e = PoseError(chain.ToolPose(q), target);
+    double lambda = options.damping;
     for (int iteration = 0; iteration <= options.max_iterations; ++iteration) {
-      const Eigen::Matrix<double, 6, 1> e = PoseError(chain.ToolPose(q), target);
       const double position = e.head<3>().norm(), orientation = e.tail<3>().norm();
-      // Score in metres, a radian counted as 0.1 m (the hand's size), to keep the best try.
-      const double score = position + 0.1 * orientation;
-      if (score < best_score) {
-        best_score = score;
+      if (score_of(e) < best_score) {
+        best_score = score_of(e);
         best.q = q;
         best.position_error = position;
         best.orientation_error = orientation;
       }
       if (position <= options.position_tolerance && orientation <= options.orientation_tolerance) {
+        // This q, even if an earlier one scored lower (missing the orientation by little).
+        best.q = q;
+        best.position_error = position;
+        best.orientation_error = orientation;
         best.success = true;
         best.attempts = attempt + 1;
         return best;
       }
       if (iteration == options.max_iterations) break;
       ++best.iterations;
-      const Matrix6Xd j = chain.Jacobian(q);
-      Eigen::VectorXd dq = j.transpose() * (j * j.transpose() + damping).ldlt().solve(e);
+      // Damped least squares; joints held at a limit that the step pushes further are taken out
+      // of the Jacobian and the step solved again, so the others do the work (clamping alone
+      // stalls there).
+      Matrix6Xd j = chain.Jacobian(q);
+      Eigen::VectorXd dq;
+      for (int pass = 0; pass < 3; ++pass) {
+        dq = j.transpose() * (j * j.transpose() + lambda * lambda * Eigen::Matrix<double, 6, 6>::Identity()).ldlt().solve(e);
+        bool blocked = false;
+        for (int k = 0; k < chain.Dof(); ++k) {
+          const bool at_lower = q[k] <= chain.Lower()[k] && dq[k] < 0, at_upper = q[k] >= chain.Upper()[k] && dq[k] > 0;
+          if ((at_lower || at_upper) && !j.col(k).isZero()) {
+            j.col(k).setZero();
+            blocked = true;
+          }
+        }
+        if (!blocked) break;
+      }
       const double largest = dq.cwiseAbs().maxCoeff();
       if (largest > options.max_step) dq *= options.max_step / largest;
-      q = Clamped(chain, q + dq);
+      const Eigen::VectorXd next = Clamped(chain, q + dq);
+      const Eigen::Matrix<double, 6, 1> next_e = PoseError(chain.ToolPose(next), target);
+      // Levenberg-Marquardt: keep a step that helps and trust the linearisation more; refuse
+      // one that does not and damp harder.
+      if (score_of(next_e) < score_of(e)) {
+        q = next;
+        e = next_e;
+        lambda = std::max(lambda / 2, 1e-4);
+      } else {
+        lambda = std::min(lambda * 4, 10.0);
+      }
     }
   }
   best.attempts = options.restarts + 1;

@@ -18,7 +18,7 @@ struct IkOptions {
   double orientation_tolerance = 1e-3;  ///< rad, angle of the rotation from tool to target
   int max_iterations = 150;             ///< per attempt
   int restarts = 30;                    ///< random starts after the seed's attempt
-  double damping = 0.05;                ///< lambda of (J J^T + lambda^2 I)
+  double damping = 0.05;                ///< initial lambda of (J J^T + lambda^2 I), adapted per step
   double max_step = 0.3;                ///< rad (or m): the largest joint change per iteration
   std::uint64_t seed = 1;               ///< restarts are drawn from std::mt19937_64(seed)
   /// Continuous joints are drawn from [-pi, pi] on restarts (their limits are infinite).
@@ -38,7 +38,10 @@ struct IkResult {
 };
 
 /// A q within the limits with ToolPose(q) = target (base frame) to the tolerances, starting at
-/// `seed_q` (clamped into the limits), then from random starts. Deterministic for fixed options.
+/// `seed_q` (clamped into the limits), then from random starts. Each iteration takes a damped
+/// least-squares step (joints at a limit the step would push past are taken out of it), kept
+/// only if it lowers the error, with the damping halved after a kept step and quadrupled after
+/// a refused one (Levenberg-Marquardt). Deterministic for fixed options.
 /// Throws std::invalid_argument for a seed of the wrong size or bad options.
 IkResult SolveIk(const KinematicChain& chain, const Eigen::Isometry3d& target, const Eigen::VectorXd& seed_q,
                  const IkOptions& options = {});

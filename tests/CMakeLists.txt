@@ -54,21 +54,23 @@ pushgrasp_test(regions_property_tests
 
 # The robot: URDF and mesh loading, kinematics, Embree penetration queries against the oracle.
 pushgrasp_test(robot_unit_tests
-  SOURCES unit/robot/urdf_loader_test.cpp unit/robot/kinematics_test.cpp unit/robot/collision_world_test.cpp
+  SOURCES unit/robot/urdf_loader_test.cpp unit/robot/kinematics_test.cpp unit/robot/motion_planner_test.cpp
+          unit/robot/wam_test.cpp unit/robot/collision_world_test.cpp
   LIBS pushgrasp::robot)
 target_compile_definitions(robot_unit_tests PRIVATE
   PUSHGRASP_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
   PUSHGRASP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 
 pushgrasp_test(robot_property_tests
-  SOURCES property/robot/collision_properties.cpp
+  SOURCES property/robot/kinematics_properties.cpp property/robot/collision_properties.cpp
   LIBS pushgrasp::robot rapidcheck rapidcheck_gtest)
+target_compile_definitions(robot_property_tests PRIVATE PUSHGRASP_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 
 # Scene and hand file loading, region reports and the pushgrasp command line. Bad-input fixtures
 # live in tests/data; the data dir is also compiled in for runs outside ctest.
 pushgrasp_test(planner_unit_tests
   SOURCES unit/planner/scene_test.cpp unit/planner/hand_file_test.cpp unit/planner/region_report_test.cpp
-          unit/planner/simulation_file_test.cpp unit/apps/cli_test.cpp unit/apps/simulate_command_test.cpp
+          unit/planner/simulation_file_test.cpp unit/planner/robot_file_test.cpp unit/apps/cli_test.cpp unit/apps/simulate_command_test.cpp
           unit/apps/capture_command_test.cpp
   LIBS pushgrasp::planner pushgrasp_cli nlohmann_json::nlohmann_json)
 target_compile_definitions(planner_unit_tests PRIVATE

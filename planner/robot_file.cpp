@@ -1,0 +1,113 @@
+#include "planner/robot_file.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <optional>
+#include <stdexcept>
+#include <utility>
+
+#include "planner/hand_file.hpp"
+#include "planner/yaml_reader.hpp"
+#include "robot/urdf_loader.hpp"
+
+namespace pushgrasp::planner {
+
+using geometry::Diagnostic;
+using geometry::InputError;
+
+namespace {
+
+using yaml::Describe;
+using yaml::Field;
+using yaml::MapFields;
+using yaml::Reader;
+
+/// The chain's variables as a list for messages: "[a, b, c]".
+std::string Listed(const std::vector<std::string>& names) { return "[" + yaml::JoinNames(names) + "]"; }
+
+/// Where the fields that later checks refer to are.
+struct Marks {
+  YAML::Mark base_link, tool_link, chain_joints;
+};
+
+RobotDescription Parse(const std::string& text, const std::string& file_name, const std::filesystem::path& folder,
+                       Marks* marks) {
+  const YAML::Node root = yaml::ParseDocument(text, file_name, "robot description file");
+  Reader reader(file_name);
+  const Field top{"", YAML::Node(), root};
+  if (!root.IsMap()) {
+    reader.Error(top, "expected a map of robot fields (name, urdf, base_link, tool_link, chain_joints, packages, "
+                      "hand), got " + Describe(root));
+    throw InputError(reader.TakeDiagnostics());
+  }
+  const MapFields fields(reader, top, {"name", "urdf", "base_link", "tool_link", "chain_joints", "packages", "hand"});
+  RobotDescription d;
+  auto name = [&](const char* key, YAML::Mark* mark) -> std::string {
+    const std::optional<Field> f = fields.Required(key);
+    if (!f) return "";
+    if (mark) *mark = yaml::MarkOf(*f);
+    return reader.ReadName(*f).value_or("");
+  };
+  d.name = name("name", nullptr);
+  const std::string urdf = name("urdf", nullptr), hand = name("hand", nullptr);
+  d.base_link = name("base_link", &marks->base_link);
+  d.tool_link = name("tool_link", &marks->tool_link);
+  if (!urdf.empty()) d.urdf = folder / urdf;
+  if (!hand.empty()) d.hand = folder / hand;
+  if (const std::optional<Field> joints = fields.Required("chain_joints")) {
+    marks->chain_joints = yaml::MarkOf(*joints);
+    if (!joints->value.IsSequence() || joints->value.size() == 0) {
+      reader.Error(*joints, "expected a non-empty sequence of joint names, got " + Describe(joints->value));
+    } else {
+      for (std::size_t i = 0; i < joints->value.size(); ++i) {
+        if (const auto joint = reader.ReadName(yaml::Element(*joints, i, joints->value[i]))) d.chain_joints.push_back(*joint);
+      }
+    }
+  }
+  if (const std::optional<Field> packages = fields.Optional("packages"); packages && reader.ExpectMap(*packages)) {
+    for (const auto& entry : packages->value) {
+      const Field value{yaml::ChildPath(packages->path, entry.first.Scalar()), entry.first, entry.second};
+      if (const auto package_folder = reader.ReadName(value)) d.packages.folders[entry.first.Scalar()] = folder / *package_folder;
+    }
+  }
+  std::vector<Diagnostic> diagnostics = reader.TakeDiagnostics();
+  if (!diagnostics.empty()) throw InputError(std::move(diagnostics));
+  return d;
+}
+
+Diagnostic At(const std::string& file, const YAML::Mark& mark, const std::string& message) {
+  return {file, mark.is_null() ? 0 : mark.line + 1, mark.is_null() ? 0 : mark.column + 1, message};
+}
+
+}  // namespace
+
+RobotDescription ParseRobotDescription(const std::string& text, const std::string& file_name,
+                                       const std::filesystem::path& folder) {
+  Marks marks;
+  return Parse(text, file_name, folder, &marks);
+}
+
+LoadedRobot LoadRobot(const std::string& path) {
+  Marks marks;
+  RobotDescription description = Parse(yaml::ReadInputFile(path, "robot description file", kMaxRobotFileBytes), path,
+                                       std::filesystem::path(path).parent_path(), &marks);
+  robot::LoadedRobot urdf = robot::LoadUrdf(description.urdf, description.packages);
+  std::optional<robot::KinematicChain> chain;
+  try {
+    chain.emplace(urdf.model, description.base_link, description.tool_link);
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();
+    const bool at_base = what.find("base link") != std::string::npos && what.find("does not exist") != std::string::npos;
+    throw InputError({At(path, at_base ? marks.base_link : marks.tool_link, what + " in " + description.urdf.string())});
+  }
+  if (chain->JointNames() != description.chain_joints) {
+    throw InputError({At(path, marks.chain_joints,
+                         "chain_joints: the URDF's chain from '" + description.base_link + "' to '" +
+                             description.tool_link + "' moves " + Listed(chain->JointNames()) + ", the file says " +
+                             Listed(description.chain_joints))});
+  }
+  regions::HandGeometry hand = LoadHand(description.hand.string());
+  return {std::move(description), std::move(urdf.model), std::move(*chain), std::move(hand), std::move(urdf.warnings)};
+}
+
+}  // namespace pushgrasp::planner

@@ -1,0 +1,52 @@
+#pragma once
+/// The robot description file (data/robots/*.yaml): which URDF, which chain of it is the arm
+/// (base link to tool link), where its package:// URIs point, and which hand description gives
+/// the pushing profile. Format: planner/README.md ("Robot description files").
+
+#include <cstddef>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "geometry/diagnostics.hpp"
+#include "regions/hand_profile.hpp"
+#include "robot/kinematics.hpp"
+#include "robot/package_paths.hpp"
+#include "robot/robot_model.hpp"
+
+namespace pushgrasp::planner {
+
+struct RobotDescription {
+  std::string name;
+  std::filesystem::path urdf;  ///< resolved against the description file's folder
+  std::string base_link, tool_link;
+  std::vector<std::string> chain_joints;
+  robot::PackagePaths packages;  ///< folders resolved against the description file's folder
+  std::filesystem::path hand;    ///< resolved against the description file's folder
+};
+
+/// Parses a robot description from YAML text; relative paths resolve against `folder`.
+/// Throws geometry::InputError listing every problem, located at file:line:column: YAML syntax,
+/// missing, unknown or duplicate fields, wrong types, empty names.
+RobotDescription ParseRobotDescription(const std::string& text, const std::string& file_name,
+                                       const std::filesystem::path& folder);
+
+/// A robot ready to plan with: its model, the arm chain and the hand.
+struct LoadedRobot {
+  RobotDescription description;
+  robot::RobotModel model;
+  robot::KinematicChain chain;
+  regions::HandGeometry hand;
+  std::vector<std::string> warnings;  ///< from the URDF (missing visual meshes)
+};
+
+/// Reads the description at `path`, then its URDF (robot::LoadUrdf), chain and hand. Throws
+/// geometry::InputError for every problem, each where it is: in the description file (also a
+/// chain that does not exist, at base_link / tool_link, and chain joints that differ from the
+/// URDF's chain, at chain_joints), in the URDF (file:line) or in the hand file.
+LoadedRobot LoadRobot(const std::string& path);
+
+/// Robot description files larger than this are rejected unread.
+inline constexpr std::size_t kMaxRobotFileBytes = 1u << 20;
+
+}  // namespace pushgrasp::planner
