@@ -7,6 +7,7 @@ add_library(pushgrasp_cli
   pushgrasp/simulate_command.cpp
   pushgrasp/drawing.cpp
   pushgrasp/capture_command.cpp
+  pushgrasp/robot_command.cpp
 )
 target_link_libraries(pushgrasp_cli
   PUBLIC pushgrasp::planner

@@ -10,6 +10,7 @@
 #include "apps/pushgrasp/capture_command.hpp"
 #include "apps/pushgrasp/output.hpp"
 #include "apps/pushgrasp/regions_command.hpp"
+#include "apps/pushgrasp/robot_command.hpp"
 #include "apps/pushgrasp/simulate_command.hpp"
 #include "geometry/diagnostics.hpp"
 
@@ -24,6 +25,7 @@ constexpr AddCommand kCommands[] = {
     AddRegionsCommand,
     AddSimulateCommand,
     AddCaptureCommand,
+    AddRobotCommand,
 };
 
 /// Prints a command-line or output problem the way file diagnostics are printed.

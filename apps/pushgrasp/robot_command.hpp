@@ -1,0 +1,33 @@
+#pragma once
+/// `pushgrasp robot [ROBOT.yaml] [--q Q1 ... QN] [--base X Y YAW] [--json PATH] [--svg PATH]`:
+/// loads a robot description (planner/robot_file.hpp), prints its arm chain with joint limits
+/// and the tool pose at a configuration (forward kinematics), and writes the link poses as JSON
+/// and the arm's top-down footprint (each link's collision mesh projected on the floor) as SVG.
+
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "apps/pushgrasp/output.hpp"
+
+namespace pushgrasp::apps {
+
+struct RobotArguments {
+  std::string robot = "data/robots/wam.yaml";
+  std::vector<double> q;                      ///< chain joint values; empty: all zero
+  std::vector<double> base = {0.0, 0.0, 0.0};  ///< x, y (m) and yaw (rad) of the base in the world
+  std::string json = "out/robot.json";
+  std::string svg = "out/robot.svg";
+};
+
+/// Adds the `robot` subcommand to `app`, parsing into `args` (which must outlive the parse).
+CLI::App* RegisterRobot(CLI::App& app, RobotArguments& args);
+
+/// Loads the robot, writes both files (all-or-nothing, nothing on bad input) and prints the
+/// chain, its limits and FK. Returns kExitOk; throws as Command::run documents.
+int RunRobot(const RobotArguments& args, std::ostream& out);
+
+/// RegisterRobot and RunRobot as a Command owning its arguments.
+Command AddRobotCommand(CLI::App& app);
+
+}  // namespace pushgrasp::apps
