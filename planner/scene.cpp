@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <optional>
 #include <stdexcept>
 #include <utility>
@@ -201,6 +202,70 @@ std::optional<PoseFields> ParsePose(Reader& reader, const Field& field, const st
   return PoseFields{*position, geometry::WrapAngle(*theta), *position_field};
 }
 
+/// The `robot` section: `description` (a file that exists, relative to the scene's folder) and
+/// `base` (position [x, y, z]; `yaw` or a unit quaternion `orientation` [x, y, z, w]).
+std::optional<SceneRobot> ParseRobot(Reader& reader, const Field& field, const std::string& file_name) {
+  if (!reader.ExpectMap(field)) return std::nullopt;
+  const MapFields fields(reader, field, {"description", "base"});
+  SceneRobot robot;
+  bool ok = true;
+  if (const std::optional<Field> description = fields.Required("description")) {
+    const std::optional<std::string> path = reader.ReadName(*description);
+    if (path) {
+      const std::filesystem::path resolved = std::filesystem::path(file_name).parent_path() / *path;
+      std::error_code ec;
+      if (!std::filesystem::is_regular_file(resolved, ec)) {
+        reader.Error(*description, "no robot description file at " + Quoted(resolved.string()));
+        ok = false;
+      }
+      robot.description = resolved.string();
+    } else {
+      ok = false;
+    }
+  } else {
+    ok = false;
+  }
+  const std::optional<Field> base = fields.Required("base");
+  if (!base || !reader.ExpectMap(*base)) return std::nullopt;
+  const MapFields pose(reader, *base, {"position", "yaw", "orientation"});
+  if (const std::optional<Field> position = pose.Required("position")) {
+    const std::optional<std::vector<double>> p = reader.ReadNumbers(*position);
+    if (p && p->size() == 3) {
+      robot.base.translation() = Eigen::Vector3d((*p)[0], (*p)[1], (*p)[2]);
+    } else {
+      if (p) reader.Error(*position, "expected [x, y, z], got " + CountOfNumbers(p->size()));
+      ok = false;
+    }
+  } else {
+    ok = false;
+  }
+  const std::optional<Field> yaw = pose.Optional("yaw"), orientation = pose.Optional("orientation");
+  if (yaw && orientation) {
+    reader.Error(*base, "give either 'yaw' or 'orientation', not both");
+    ok = false;
+  } else if (yaw) {
+    const std::optional<double> angle = reader.ReadNumber(*yaw);
+    if (angle) robot.base.linear() = Eigen::AngleAxisd(*angle, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    ok = ok && angle.has_value();
+  } else if (orientation) {
+    const std::optional<std::vector<double>> q = reader.ReadNumbers(*orientation);
+    if (q && q->size() == 4) {
+      const Eigen::Quaterniond rotation((*q)[3], (*q)[0], (*q)[1], (*q)[2]);
+      if (std::abs(rotation.norm() - 1) > kSceneTolerance) {
+        reader.Error(*orientation, "not a unit quaternion: its norm is " + FormatNumber(rotation.norm()));
+        ok = false;
+      } else {
+        robot.base.linear() = rotation.normalized().toRotationMatrix();
+      }
+    } else {
+      if (q) reader.Error(*orientation, "expected a quaternion [x, y, z, w], got " + CountOfNumbers(q->size()));
+      ok = false;
+    }
+  }
+  if (!ok) return std::nullopt;
+  return robot;
+}
+
 /// sigma_x, sigma_y > 0 and sigma_theta >= 0, or the defaults when the field is absent.
 std::optional<std::vector<double>> ParseSigma(Reader& reader, const std::optional<Field>& field) {
   if (!field) return std::vector<double>{kDefaultSigmaXy, kDefaultSigmaXy, kDefaultSigmaTheta};
@@ -341,10 +406,11 @@ Scene ParseScene(const std::string& yaml_text, const std::string& file_name) {
   Reader reader(file_name);
   const Field top{"", YAML::Node(), root};
   if (!root.IsMap()) {
-    reader.Error(top, "expected a map of scene fields (name, support, objects, goal, options), got " + Describe(root));
+    reader.Error(top, "expected a map of scene fields (name, support, objects, goal, options, robot), got " +
+                          Describe(root));
     throw InputError(reader.TakeDiagnostics());
   }
-  const MapFields fields(reader, top, {"name", "support", "objects", "goal", "options"});
+  const MapFields fields(reader, top, {"name", "support", "objects", "goal", "options", "robot"});
   Scene scene;
   scene.file = file_name;
   if (const std::optional<Field> name = fields.Required("name")) scene.name = reader.ReadName(*name).value_or("");
@@ -354,6 +420,7 @@ Scene ParseScene(const std::string& yaml_text, const std::string& file_name) {
   const std::optional<double> support_height = support ? std::optional(support->height) : std::nullopt;
 
   scene.options = ParseOptions(reader, fields.Optional("options"));
+  if (const std::optional<Field> robot = fields.Optional("robot")) scene.robot = ParseRobot(reader, *robot, file_name);
 
   const std::optional<Field> objects_field = fields.Required("objects");
   const std::vector<ObjectEntry> entries =

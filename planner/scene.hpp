@@ -3,7 +3,9 @@
 /// estimates and uncertainty, the goal object and planner options. The YAML format is documented
 /// in planner/README.md; names follow MoveIt's PlanningScene where they can.
 
+#include <Eigen/Geometry>
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -51,6 +53,13 @@ struct SceneOptions {
   regions::GoalRegionOptions Goal() const;
 };
 
+/// The robot working in the scene: its description file (planner/robot_file.hpp) and where its
+/// base frame stands in the world.
+struct SceneRobot {
+  std::string description;  ///< path, resolved against the scene file's folder
+  Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
+};
+
 /// A loaded scene. A Scene returned by ParseScene/LoadScene satisfies every check listed there.
 struct Scene {
   std::string name;
@@ -59,6 +68,7 @@ struct Scene {
   std::vector<SceneObject> objects;  ///< in file order; names unique
   std::string goal_object;           ///< the name of one of `objects`
   SceneOptions options;
+  std::optional<SceneRobot> robot;   ///< the `robot` section, if the file has one
 
   /// The object named goal_object. Throws std::logic_error if there is none (cannot happen for
   /// a loaded scene).

@@ -59,3 +59,8 @@ options:
   epsilon: 0.01
   uncertainty_slices: 16
   goal_slices: 36
+robot:                              # the arm that works here (planner/README.md, "Robot description files")
+  description: ../robots/wam.yaml   # relative to this file
+  base:                             # the WAM's base frame (at its shoulder) in the world
+    position: [0.0, -0.7, 1.0]      # beside the table's -y edge, 25 cm above its top
+    yaw: 1.5707963267948966         # facing +y, across the table

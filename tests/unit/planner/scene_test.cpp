@@ -170,6 +170,16 @@ TEST(LoadScene, DefaultScene) {
   }
 }
 
+TEST(LoadScene, DefaultSceneHasTheRobotBesideTheTable) {
+  const Scene scene = LoadScene((DataDir() / "scenes/tabletop.yaml").string());
+  ASSERT_TRUE(scene.robot.has_value());
+  EXPECT_EQ(fs::path(scene.robot->description).filename(), "wam.yaml");
+  EXPECT_TRUE(fs::is_regular_file(scene.robot->description));
+  EXPECT_NEAR((scene.robot->base.translation() - Eigen::Vector3d(0, -0.7, 1.0)).norm(), 0, 1e-12);
+  // Facing +y: the base's x axis is the world's y.
+  EXPECT_NEAR((scene.robot->base.linear().col(0) - Eigen::Vector3d::UnitY()).norm(), 0, 1e-12);
+}
+
 TEST(LoadScene, BoxGoalScene) {
   const Scene scene = LoadScene((DataDir() / "scenes/box_goal.yaml").string());
   EXPECT_EQ(scene.name, "box_goal");
@@ -296,8 +306,15 @@ TEST(ParseSceneErrors, EachProblemIsLocatedAndNamed) {
        "options.uncertainty_slices: must be in [1, 1000], got 0"},
       {"unknown option", std::string(kBase) + "options:\n  tolerance: 1\n", 22,
        "options: unknown field 'tolerance' (allowed fields: epsilon, uncertainty_slices, goal_slices)"},
-      {"unknown top-level field", std::string(kBase) + "robot: ur5\n", 21,
-       "unknown field 'robot' (allowed fields: name, support, objects, goal, options)"},
+      {"unknown top-level field", std::string(kBase) + "arm: ur5\n", 21,
+       "unknown field 'arm' (allowed fields: name, support, objects, goal, options, robot)"},
+      {"robot not a map", std::string(kBase) + "robot: ur5\n", 21, "robot: expected a map"},
+      {"robot description missing", std::string(kBase) + "robot:\n  description: nowhere.yaml\n  base:\n    position: [0, 0, 1]\n",
+       22, "robot.description: no robot description file at"},
+      {"robot base position arity", std::string(kBase) + "robot:\n  description: t.yaml\n  base:\n    position: [0, 1]\n", 24,
+       "robot.base.position: expected [x, y, z], got 2 numbers"},
+      {"robot base quaternion", std::string(kBase) + "robot:\n  description: t.yaml\n  base:\n    position: [0, 0, 1]\n"
+       "    orientation: [0, 0, 0, 2]\n", 25, "robot.base.orientation: not a unit quaternion: its norm is 2"},
       {"missing goal", Edited("goal:\n  object: can\n", ""), 1, "missing field 'goal'"},
       {"objects not a sequence", Edited("objects:\n", "objects: 3\nunused:\n"), 6,
        "objects: expected a sequence of objects, got '3'"},
@@ -308,7 +325,7 @@ TEST(ParseSceneErrors, EachProblemIsLocatedAndNamed) {
       {"name not UTF-8", Edited("- name: box", "- name: \"b\xc3x\""), 12, "objects[1].name: a name must be valid UTF-8"},
       {"key with a tab", std::string(kBase) + "\"a\\tb\": 1\n", 21, "unknown field 'a\\x09b'"},
       {"syntax error", Edited("[0.12, 0.033]", "[0.12, 0.033"), 10, "invalid YAML: end of sequence flow not found"},
-      {"top level not a map", "- a\n- b\n", 1, "expected a map of scene fields (name, support, objects, goal, options), got a sequence"},
+      {"top level not a map", "- a\n- b\n", 1, "expected a map of scene fields (name, support, objects, goal, options, robot), got a sequence"},
   };
   for (const BadCase& c : cases) {
     const std::vector<Diagnostic> problems = Problems(c.text);
