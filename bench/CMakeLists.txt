@@ -16,3 +16,21 @@ if(PUSHGRASP_BUILD_TESTS AND NOT PUSHGRASP_SANITIZE)
   add_test(NAME region_bench_smoke COMMAND region_bench --quick)
   add_test(NAME capture_bench_smoke COMMAND capture_bench --quick)
 endif()
+
+# Penetration queries: CollisionWorld against the brute-force oracle on the same configurations
+# of the shipped arm; the smoke run also fails if the two ever disagree.
+add_executable(collision_bench collision_bench.cpp)
+target_link_libraries(collision_bench PRIVATE pushgrasp::robot nlohmann_json::nlohmann_json pushgrasp_warnings)
+target_compile_definitions(collision_bench PRIVATE PUSHGRASP_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+if(PUSHGRASP_BUILD_TESTS AND NOT PUSHGRASP_SANITIZE)
+  add_test(NAME collision_bench_smoke COMMAND collision_bench --quick)
+endif()
+
+# The arm: IK on random reachable poses, straight pushes, GoTo into a shelf (Embree world). The
+# smoke run fails if IK stops converging or GoTo stops finding collision-free paths.
+add_executable(robot_bench robot_bench.cpp)
+target_link_libraries(robot_bench PRIVATE pushgrasp::robot nlohmann_json::nlohmann_json pushgrasp_warnings)
+target_compile_definitions(robot_bench PRIVATE PUSHGRASP_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+if(PUSHGRASP_BUILD_TESTS AND NOT PUSHGRASP_SANITIZE)
+  add_test(NAME robot_bench_smoke COMMAND robot_bench --quick)
+endif()

@@ -23,6 +23,8 @@ add_library(pushgrasp_robot
   urdf_loader.cpp        # tinyxml2 (located errors) + urdfdom (the model)
   kinematics.cpp         # chains, FK, Jacobians
   inverse_kinematics.cpp # damped least squares, Cartesian paths
+  arm.cpp                # the arm in the world: link poses, motion bounds
+  trajectory_checks.cpp  # dense penetration checks and swept volumes of trajectories
   triangle_tests.cpp     # exact-enough narrow phase and the brute-force oracle
   collision_world.cpp    # Embree
   motion_planner.cpp     # OMPL RRT-Connect (GoTo)

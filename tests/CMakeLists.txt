@@ -55,7 +55,7 @@ pushgrasp_test(regions_property_tests
 # The robot: URDF and mesh loading, kinematics, Embree penetration queries against the oracle.
 pushgrasp_test(robot_unit_tests
   SOURCES unit/robot/urdf_loader_test.cpp unit/robot/kinematics_test.cpp unit/robot/motion_planner_test.cpp
-          unit/robot/wam_test.cpp unit/robot/collision_world_test.cpp
+          unit/robot/wam_test.cpp unit/robot/trajectory_test.cpp unit/robot/collision_world_test.cpp
   LIBS pushgrasp::robot)
 target_compile_definitions(robot_unit_tests PRIVATE
   PUSHGRASP_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data"

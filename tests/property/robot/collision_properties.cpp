@@ -1,4 +1,376 @@
-#include <gtest/gtest.h>
+// CollisionWorld against the brute-force oracle on random robot-like link sets (boxes and
+// cylinder meshes) among random object prisms (convex footprints, thin rectangles and slivers
+// among them) on a table, with a shelf: zero disagreements, with Embree on every mesh and with
+// the default threshold. Many cases are built to be exactly degenerate: faces resting on faces,
+// corners on side faces, one ulp apart, links deep inside objects and objects inside links.
+// Also: the narrow phase is symmetric and invariant under exact rigid motions, and point in
+// solid agrees with an independent footprint test.
 
-// Placeholder: filled in by the robot issue.
-TEST(Placeholder, collision_properties) {}
+#include <gtest/gtest.h>
+#include <rapidcheck/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "robot/collision_world.hpp"
+#include "robot/triangle_tests.hpp"
+
+namespace pushgrasp::robot {
+namespace {
+
+using Eigen::Isometry3d;
+using Eigen::Vector2d;
+using geometry::Bound;
+using geometry::BoxMesh;
+using geometry::CylinderMesh;
+using geometry::Prism;
+using geometry::PrismMesh;
+using geometry::Ring2d;
+
+constexpr double kTableTop = 0.75;
+
+/// Uniform in [a, b), whatever rapidcheck's current size (gen::inRange narrows its range at small
+/// sizes, which would keep early cases in a corner of the scene).
+int Uniform(int a, int b) { return *rc::gen::resize(100, rc::gen::inRange(a, b)); }
+
+/// A multiple of 2^-bits in [lo, hi] (exact in binary, so that coincidences are exact).
+double Dyadic(double lo, double hi, int bits) {
+  const double scale = std::ldexp(1.0, bits);
+  const int a = static_cast<int>(std::ceil(lo * scale)), b = static_cast<int>(std::floor(hi * scale));
+  return std::ldexp(static_cast<double>(Uniform(a, b + 1)), -bits);
+}
+
+Vector2d DyadicPoint(const Vector2d& centre, double half, int bits) {
+  return {centre.x() + Dyadic(-half, half, bits), centre.y() + Dyadic(-half, half, bits)};
+}
+
+/// Strictly convex hull, counter-clockwise (Andrew's monotone chain on exact orientations).
+Ring2d ConvexHull(std::vector<Vector2d> points) {
+  std::sort(points.begin(), points.end(),
+            [](const Vector2d& a, const Vector2d& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
+  points.erase(std::unique(points.begin(), points.end()), points.end());
+  if (points.size() < 3) return {};
+  Ring2d hull(2 * points.size());
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    while (k >= 2 && Orient2d(hull[k - 2], hull[k - 1], points[i]) <= 0) --k;
+    hull[k++] = points[i];
+  }
+  for (std::size_t i = points.size() - 1, t = k + 1; i-- > 0;) {
+    while (k >= t && Orient2d(hull[k - 2], hull[k - 1], points[i]) <= 0) --k;
+    hull[k++] = points[i];
+  }
+  hull.resize(k - 1);
+  return hull.size() >= 3 ? hull : Ring2d{};
+}
+
+/// A convex footprint about `centre`: a random hull, a thin rectangle at a random angle, or a
+/// sliver triangle. Dyadic vertices.
+Ring2d GenFootprint(const Vector2d& centre) {
+  const int kind = Uniform(0, 4);
+  const Vector2d p = DyadicPoint(centre, 0.0625, 10);
+  Vector2d u(Dyadic(-0.125, 0.125, 8), Dyadic(-0.125, 0.125, 8));
+  if (u.isZero()) u = Vector2d(0.0625, 0);
+  if (kind == 1) {  // thin rectangle: w exactly perpendicular to u, 1/64 to 1/8 of its length
+    const Vector2d w = Vector2d(-u.y(), u.x()) * std::ldexp(1.0, -Uniform(3, 7));
+    return ConvexHull({p, p + u, p + u + w, p + w});
+  }
+  if (kind == 2) {  // sliver: apex 2^-10 .. 2^-6 of the base length off the base's midpoint
+    const Vector2d w = Vector2d(-u.y(), u.x()) * std::ldexp(1.0, -Uniform(6, 11));
+    return ConvexHull({p, p + u, p + 0.5 * u + w});
+  }
+  for (int attempt = 0;; ++attempt) {
+    std::vector<Vector2d> points;
+    const int n = Uniform(3, 11);
+    for (int i = 0; i < n; ++i) points.push_back(DyadicPoint(centre, 0.125, 9));
+    Ring2d hull = ConvexHull(points);
+    if (!hull.empty()) return hull;
+    if (attempt > 5) return ConvexHull({p, p + Vector2d(0.0625, 0), p + Vector2d(0, 0.0625)});
+  }
+}
+
+/// A point strictly inside the convex ring (a dyadic combination of three of its vertices).
+Vector2d InteriorPoint(const Ring2d& ring) { return 0.25 * ring[0] + 0.25 * ring[1] + 0.5 * ring[2]; }
+
+struct Object {
+  Ring2d footprint;
+  double z0 = 0, z1 = 0;
+};
+
+struct LinkShape {
+  TriangleMesh mesh;
+  std::string description;
+  double bottom = 0;  // lowest z of the mesh in its frame
+};
+
+LinkShape GenLinkShape(int max_sides) {
+  if (Uniform(0, 2) == 0) {
+    const Vec3 h(Dyadic(0.015625, 0.25, 6), Dyadic(0.015625, 0.25, 6), Dyadic(0.015625, 0.25, 6));
+    std::ostringstream d;
+    d << "box half extents (" << h.x() << ", " << h.y() << ", " << h.z() << ")";
+    return {BoxMesh(h), d.str(), -h.z()};
+  }
+  const double radius = Dyadic(0.015625, 0.125, 6), half_height = Dyadic(0.015625, 0.25, 6);
+  const int sides = Uniform(3, max_sides + 1);
+  std::ostringstream d;
+  d << "cylinder r " << radius << " half height " << half_height << " sides " << sides;
+  return {CylinderMesh(radius, half_height, sides, Bound::kOuter), d.str(), -half_height};
+}
+
+Eigen::Matrix3d GenRotation() {
+  Eigen::Quaterniond q(Uniform(-1000, 1001), Uniform(-1000, 1001), Uniform(-1000, 1001),
+                       Uniform(-1000, 1001));
+  if (q.norm() == 0) return Eigen::Matrix3d::Identity();
+  return q.normalized().toRotationMatrix();
+}
+
+/// A rotation by quarter turns about the axes: entries 0 and +-1, exact.
+Eigen::Matrix3d GenAxisRotation() {
+  Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
+  const int turns = Uniform(0, 4);
+  for (int i = 0; i < turns; ++i) {
+    Eigen::Matrix3d quarter;
+    quarter << 0, -1, 0, 1, 0, 0, 0, 0, 1;
+    R = quarter * R;
+  }
+  return R;
+}
+
+/// A pose for a link: generic, or built to be exactly (or nearly) degenerate against an object.
+Isometry3d GenLinkPose(const LinkShape& link, const std::vector<Object>& objects, std::string& how) {
+  Isometry3d X = Isometry3d::Identity();
+  const Object& o = objects[static_cast<std::size_t>(Uniform(0, static_cast<int>(objects.size())))];
+  const Vector2d inside = InteriorPoint(o.footprint);
+  switch (Uniform(0, 9)) {
+    case 0:  // generic
+      X.linear() = GenRotation();
+      X.translation() = Vec3(Dyadic(-0.75, 0.75, 10), Dyadic(-0.75, 0.75, 10), Dyadic(0.5, 1.25, 10));
+      how = "generic";
+      break;
+    case 1:  // axis-aligned on a coarse grid: faces coincide with object heights and the table
+      X.translation() = Vec3(Dyadic(-0.75, 0.75, 6), Dyadic(-0.75, 0.75, 6), Dyadic(0.5, 1.25, 6));
+      how = "grid";
+      break;
+    case 2:  // resting on an object's top face (or one ulp above it)
+      X.translation() = Vec3(inside.x(), inside.y(), o.z1 - link.bottom);
+      if (Uniform(0, 2) == 0) {
+        X.translation().z() = std::nextafter(X.translation().z(), 10.0);
+        how = "one ulp above a top face";
+      } else {
+        how = "on a top face";
+      }
+      break;
+    case 3: {  // a corner of the link's box on a side face, the link outside the object
+      const std::size_t n = o.footprint.size();
+      const std::size_t e = static_cast<std::size_t>(Uniform(0, static_cast<int>(n)));
+      const Vector2d u = o.footprint[e], v = o.footprint[(e + 1) % n];
+      const double t = Dyadic(0, 1, 4);
+      const Vector2d on_edge = u + t * (v - u);
+      const Vector2d outward(v.y() - u.y(), u.x() - v.x());  // right of a counter-clockwise edge
+      const Eigen::AlignedBox3d box = link.mesh.Bounds();
+      const Vec3 corner(outward.x() >= 0 ? box.min().x() : box.max().x(),
+                        outward.y() >= 0 ? box.min().y() : box.max().y(), box.min().z());
+      X.translation() = Vec3(on_edge.x(), on_edge.y(), Dyadic(o.z0, o.z1, 8)) - corner;
+      how = "corner on a side face";
+      break;
+    }
+    case 4:  // deep inside an object (tiny links only touch nothing)
+      X.linear() = GenAxisRotation();
+      X.translation() = Vec3(inside.x(), inside.y(), 0.5 * (o.z0 + o.z1));
+      how = "centred inside an object";
+      break;
+    case 5: {  // around a whole object
+      double lo_x = 1e9, hi_x = -1e9, lo_y = 1e9, hi_y = -1e9;
+      for (const Vector2d& p : o.footprint) {
+        lo_x = std::min(lo_x, p.x()), hi_x = std::max(hi_x, p.x()), lo_y = std::min(lo_y, p.y()), hi_y = std::max(hi_y, p.y());
+      }
+      X.translation() = Vec3(0.5 * (lo_x + hi_x), 0.5 * (lo_y + hi_y), 0.5 * (o.z0 + o.z1));
+      how = "centred on an object's box";
+      break;
+    }
+    case 6: {  // rotated, lowest vertex placed on a top face as well as rounding allows
+      X.linear() = GenRotation();
+      double lowest = 1e9;
+      for (const Vec3& p : link.mesh.vertices) lowest = std::min(lowest, (X.linear() * p).z());
+      X.translation() = Vec3(inside.x(), inside.y(), o.z1 - lowest);
+      how = "rotated, lowest vertex on a top face";
+      break;
+    }
+    case 7: {  // the link's first vertex level with a footprint vertex, over the interior point
+      const Vector2d& v = o.footprint[static_cast<std::size_t>(Uniform(0, static_cast<int>(o.footprint.size())))];
+      const Vec3& first = link.mesh.vertices[static_cast<std::size_t>(ComponentRepresentatives(link.mesh)[0])];
+      X.translation() = Vec3(inside.x(), v.y(), Dyadic(o.z0, o.z1, 8)) - first;
+      how = "a vertex level with a footprint vertex";
+      break;
+    }
+    default:  // resting on the table top
+      X.linear() = GenAxisRotation();
+      X.translation() = Vec3(Dyadic(-0.75, 0.75, 8), Dyadic(-0.75, 0.75, 8), kTableTop - link.bottom);
+      how = "on the table";
+      break;
+  }
+  return X;
+}
+
+std::string Describe(const std::vector<Object>& objects, const std::vector<LinkShape>& links,
+                     const std::vector<Isometry3d>& poses, const std::vector<std::string>& how) {
+  std::ostringstream out;
+  out.precision(17);
+  for (std::size_t i = 0; i < objects.size(); ++i) {
+    out << "object " << i << ": z [" << objects[i].z0 << ", " << objects[i].z1 << "], footprint";
+    for (const Vector2d& p : objects[i].footprint) out << " (" << p.x() << ", " << p.y() << ")";
+    out << "\n";
+  }
+  for (std::size_t i = 0; i < links.size(); ++i) {
+    out << "link " << i << ": " << links[i].description << " (" << how[i] << "), X_WL =\n"
+        << poses[i].matrix() << "\n";
+  }
+  return out.str();
+}
+
+struct RandomScene {
+  std::vector<Object> objects;
+  bool shelf = false;
+  std::vector<LinkShape> links;
+};
+
+RandomScene GenScene(int max_links, int max_sides) {
+  RandomScene scene;
+  const int n = Uniform(1, 5);
+  for (int i = 0; i < n; ++i) {
+    Object o;
+    o.footprint = GenFootprint(Vector2d(Dyadic(-0.5, 0.5, 6), Dyadic(-0.5, 0.5, 6)));
+    o.z0 = kTableTop;
+    o.z1 = kTableTop + Dyadic(0.015625, 0.25, 8);
+    scene.objects.push_back(o);
+  }
+  scene.shelf = Uniform(0, 2) == 1;
+  const int links = Uniform(1, max_links + 1);
+  for (int i = 0; i < links; ++i) scene.links.push_back(GenLinkShape(max_sides));
+  return scene;
+}
+
+TriangleMesh AxisBox(const Vec3& lo, const Vec3& hi) {
+  TriangleMesh box = BoxMesh(Vec3(1, 1, 1));
+  for (Vec3& v : box.vertices) {
+    for (int i = 0; i < 3; ++i) v[i] = v[i] < 0 ? lo[i] : hi[i];
+  }
+  return box;
+}
+
+CollisionWorld BuildWorld(const RandomScene& scene, CollisionWorld::Options options) {
+  CollisionWorld world(options);
+  world.AddStatic("table", AxisBox(Vec3(-1, -1, 0.5), Vec3(1, 1, kTableTop)));
+  if (scene.shelf) {
+    // A shelf over the right part of the table: two posts and a ceiling at z = 1.
+    world.AddStatic("post_a", AxisBox(Vec3(0.25, -0.5, kTableTop), Vec3(0.3125, -0.4375, 1)));
+    world.AddStatic("post_b", AxisBox(Vec3(0.25, 0.4375, kTableTop), Vec3(0.3125, 0.5, 1)));
+    world.AddStatic("ceiling", AxisBox(Vec3(0.25, -0.5, 1), Vec3(0.75, 0.5, 1.0625)));
+  }
+  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+    const Object& o = scene.objects[i];
+    world.AddObject("object_" + std::to_string(i), Prism({{o.footprint, {}}}, o.z0, o.z1));
+  }
+  std::vector<TriangleMesh> meshes;
+  for (const LinkShape& l : scene.links) meshes.push_back(l.mesh);
+  world.SetRobot(meshes);
+  world.Commit();
+  return world;
+}
+
+/// The world with Embree on every mesh and the default world both equal the oracle on a few
+/// pose sets; RobotIsFree agrees with them for a random set of ignored objects.
+void CheckAgainstOracle(int max_links, int max_sides) {
+  const RandomScene scene = GenScene(max_links, max_sides);
+  const CollisionWorld all_embree = BuildWorld(scene, CollisionWorld::Options{0});
+  const CollisionWorld by_default = BuildWorld(scene, CollisionWorld::Options{});
+  int free_rounds = 0, object_rounds = 0;
+  for (int round = 0; round < 10; ++round) {
+    std::vector<Isometry3d> poses;
+    std::vector<std::string> how(scene.links.size());
+    for (std::size_t i = 0; i < scene.links.size(); ++i) poses.push_back(GenLinkPose(scene.links[i], scene.objects, how[i]));
+    const CollisionWorld::Penetrations oracle = by_default.RobotPenetrationsBruteForce(poses);
+    const CollisionWorld::Penetrations a = all_embree.RobotPenetrations(poses);
+    const CollisionWorld::Penetrations b = by_default.RobotPenetrations(poses);
+    if (a != oracle || b != oracle) RC_LOG() << Describe(scene.objects, scene.links, poses, how);
+    RC_ASSERT(a == oracle);
+    RC_ASSERT(b == oracle);
+    std::vector<int> ignored;
+    for (int id = 0; id < by_default.NumObjects(); ++id) {
+      if (Uniform(0, 2) == 1) ignored.push_back(id);
+    }
+    const bool free_expected =
+        !oracle.static_hit && std::all_of(oracle.objects.begin(), oracle.objects.end(), [&](int id) {
+          return std::find(ignored.begin(), ignored.end(), id) != ignored.end();
+        });
+    RC_ASSERT(by_default.RobotIsFree(poses, ignored) == free_expected);
+    RC_ASSERT(all_embree.RobotIsFree(poses) == oracle.Free());
+    free_rounds += oracle.Free() ? 1 : 0;
+    object_rounds += oracle.objects.empty() ? 0 : 1;
+  }
+  RC_CLASSIFY(free_rounds > 0, "some pose set free");
+  RC_CLASSIFY(object_rounds > 0, "some pose set hits an object");
+}
+
+RC_GTEST_PROP(CollisionWorldVsOracle, SmallLinksAgreeOnEveryCase, ()) { CheckAgainstOracle(6, 12); }
+
+RC_GTEST_PROP(CollisionWorldVsOracle, LargeCylinderLinksAgreeOnEveryCase, ()) { CheckAgainstOracle(4, 51); }
+
+// ---------------------------------------------------------------------------------------------
+// The narrow phase on its own.
+
+Vec3 GridPoint() { return Vec3(Dyadic(-1, 1, 2), Dyadic(-1, 1, 2), Dyadic(-1, 1, 2)); }
+
+RC_GTEST_PROP(TrianglesIntersect, SymmetricAndInvariantUnderExactRigidMotions, ()) {
+  const std::array<Vec3, 3> a{GridPoint(), GridPoint(), GridPoint()}, b{GridPoint(), GridPoint(), GridPoint()};
+  const bool hit = TrianglesIntersect(a[0], a[1], a[2], b[0], b[1], b[2]);
+  RC_ASSERT(TrianglesIntersect(b[2], b[0], b[1], a[1], a[0], a[2]) == hit);
+  // Quarter turns about z and x and a dyadic translation map the grid to itself exactly.
+  Eigen::Matrix3d R = GenAxisRotation();
+  if (Uniform(0, 2) == 1) {
+    Eigen::Matrix3d about_x;
+    about_x << 1, 0, 0, 0, 0, -1, 0, 1, 0;
+    R = about_x * R;
+  }
+  const Vec3 t(Dyadic(-4, 4, 3), Dyadic(-4, 4, 3), Dyadic(-4, 4, 3));
+  const auto m = [&](const Vec3& p) { return Vec3(R * p + t); };
+  RC_ASSERT(TrianglesIntersect(m(a[0]), m(a[1]), m(a[2]), m(b[0]), m(b[1]), m(b[2])) == hit);
+  RC_CLASSIFY(hit);
+}
+
+RC_GTEST_PROP(PointInSolid, PrismMeshMatchesTheFootprintTest, ()) {
+  const Ring2d ring = GenFootprint(Vector2d(0, 0));
+  const double z0 = Dyadic(-0.25, 0, 6), z1 = z0 + Dyadic(0.015625, 0.25, 6);
+  const TriangleMesh mesh = PrismMesh(Prism({{ring, {}}}, z0, z1));
+  for (int i = 0; i < 20; ++i) {
+    // Often exactly on a vertex, an edge or a cap plane.
+    Vec3 p(Dyadic(-0.25, 0.25, 7), Dyadic(-0.25, 0.25, 7), Dyadic(z0 - 0.0625, z1 + 0.0625, 6));
+    const int snap = Uniform(0, 4);
+    const std::size_t e = static_cast<std::size_t>(Uniform(0, static_cast<int>(ring.size())));
+    if (snap == 1) p.head<2>() = ring[e];
+    if (snap == 2) p.head<2>() = 0.5 * (ring[e] + ring[(e + 1) % ring.size()]);
+    if (snap == 3) p.head<2>() = InteriorPoint(ring);
+    // Closed convex counter-clockwise polygon: no vertex-edge orientation is negative.
+    bool in_footprint = true;
+    for (std::size_t k = 0; k < ring.size(); ++k) in_footprint &= Orient2d(ring[k], ring[(k + 1) % ring.size()], p.head<2>()) >= 0;
+    const bool expected = in_footprint && p.z() >= z0 && p.z() <= z1;
+    RC_ASSERT(PointInSolid(p, mesh) == expected);
+  }
+}
+
+RC_GTEST_PROP(SolidsPenetrate, IsSymmetric, ()) {
+  const LinkShape a = GenLinkShape(16), b = GenLinkShape(16);
+  Isometry3d X = Isometry3d::Identity();
+  X.linear() = Uniform(0, 2) == 0 ? GenRotation() : GenAxisRotation();
+  X.translation() = Vec3(Dyadic(-0.5, 0.5, 5), Dyadic(-0.5, 0.5, 5), Dyadic(-0.5, 0.5, 5));
+  const TriangleMesh moved = b.mesh.Transformed(X);
+  const bool hit = SolidsPenetrate(a.mesh, moved);
+  RC_ASSERT(SolidsPenetrate(moved, a.mesh) == hit);
+  RC_CLASSIFY(hit);
+}
+
+}  // namespace
+}  // namespace pushgrasp::robot
