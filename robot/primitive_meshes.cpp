@@ -30,26 +30,8 @@ TriangleMesh BoxPrimitiveMesh(const Vec3& size) {
 TriangleMesh CylinderPrimitiveMesh(double radius, double length, int sides) {
   RequireSize(radius, "cylinder radius");
   RequireSize(length, "cylinder length");
-  if (sides < 3) throw std::invalid_argument("cylinder: need at least 3 sides");
   // The circumscribed polygon: its edges touch the circle, so it contains it.
-  const double r = radius / std::cos(M_PI / sides), h = length / 2;
-  TriangleMesh mesh;
-  for (int k = 0; k < sides; ++k) {
-    const double a = 2 * M_PI * k / sides;
-    mesh.vertices.emplace_back(r * std::cos(a), r * std::sin(a), -h);
-    mesh.vertices.emplace_back(r * std::cos(a), r * std::sin(a), h);
-  }
-  const int bottom = static_cast<int>(mesh.vertices.size());
-  mesh.vertices.emplace_back(0, 0, -h);
-  mesh.vertices.emplace_back(0, 0, h);
-  for (int k = 0; k < sides; ++k) {
-    const int lo = 2 * k, hi = 2 * k + 1, lo_next = 2 * ((k + 1) % sides), hi_next = lo_next + 1;
-    mesh.triangles.push_back({lo, lo_next, hi_next});
-    mesh.triangles.push_back({lo, hi_next, hi});
-    mesh.triangles.push_back({bottom, lo_next, lo});
-    mesh.triangles.push_back({bottom + 1, hi, hi_next});
-  }
-  return mesh;
+  return geometry::CylinderMesh(radius, length / 2, sides, geometry::Bound::kOuter);
 }
 
 TriangleMesh SpherePrimitiveMesh(double radius, int sides) {
