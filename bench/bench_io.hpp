@@ -1,13 +1,17 @@
 #pragma once
-// What the benchmarks share: writing their JSON results without ever leaving half a file.
+// What the benchmarks share: their command line (--quick, --json PATH and named PATH options),
+// and writing their JSON results without ever leaving half a file.
 
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <string>
+#include <string_view>
 #include <system_error>
+#include <vector>
 
 namespace pushgrasp::bench {
 
@@ -33,6 +37,50 @@ bool WriteJsonAtomically(const std::string& program, const std::string& path, co
     return false;
   }
   return true;
+}
+
+/// What a benchmark was asked for.
+struct BenchArguments {
+  bool quick = false;      ///< --quick: a few cases (the smoke test)
+  std::string json_path;   ///< --json PATH, or empty
+  /// Each of the benchmark's own PATH options that was given, by option ("--hand" -> path).
+  std::map<std::string, std::string> paths;
+};
+
+/// Parses --quick, --json PATH and the PATH options in `path_options` (e.g. {"--hand"}).
+/// Reports every problem as "PROGRAM: error: ...", then a usage line, and returns false.
+inline bool ParseBenchArguments(const std::string& program, int argc, char** argv,
+                                const std::vector<std::string>& path_options, BenchArguments* out) {
+  bool ok = true;
+  for (int i = 1; i < argc; ++i) {
+    const std::string_view arg = argv[i];
+    bool takes_path = arg == "--json";
+    for (const std::string& option : path_options) takes_path = takes_path || arg == option;
+    if (arg == "--quick") {
+      out->quick = true;
+    } else if (takes_path) {
+      if (i + 1 < argc) {
+        const std::string path = argv[++i];
+        if (arg == "--json") {
+          out->json_path = path;
+        } else {
+          out->paths[std::string(arg)] = path;
+        }
+      } else {
+        std::fprintf(stderr, "%s: error: %s needs a PATH\n", program.c_str(), argv[i]);
+        ok = false;
+      }
+    } else {
+      std::fprintf(stderr, "%s: error: unknown argument '%s'\n", program.c_str(), argv[i]);
+      ok = false;
+    }
+  }
+  if (!ok) {
+    std::string usage = "usage: " + program + " [--quick] [--json PATH]";
+    for (const std::string& option : path_options) usage += " [" + option + " PATH]";
+    std::fprintf(stderr, "%s\n", usage.c_str());
+  }
+  return ok;
 }
 
 }  // namespace pushgrasp::bench

@@ -623,24 +623,11 @@ bool WriteJsonAtomically(const std::string& path, const Json& json) {
 /// Parses the command line; reports every problem (as "capture_bench: error: ...") and returns
 /// false if there was one.
 bool ParseArguments(int argc, char** argv, RunConfig& config) {
-  bool ok = true;
-  for (int i = 1; i < argc; ++i) {
-    const std::string_view arg = argv[i];
-    if (arg == "--quick") {
-      config.quick = true;
-    } else if (arg == "--json" || arg == "--hand") {
-      if (i + 1 < argc) {
-        (arg == "--json" ? config.json_path : config.hand_path) = argv[++i];
-      } else {
-        std::fprintf(stderr, "capture_bench: error: %s needs a PATH\n", argv[i]);
-        ok = false;
-      }
-    } else {
-      std::fprintf(stderr, "capture_bench: error: unknown argument '%s'\n", argv[i]);
-      ok = false;
-    }
-  }
-  if (!ok) std::fprintf(stderr, "usage: capture_bench [--quick] [--json PATH] [--hand PATH]\n");
+  pushgrasp::bench::BenchArguments args;
+  const bool ok = pushgrasp::bench::ParseBenchArguments("capture_bench", argc, argv, {"--hand"}, &args);
+  config.quick = args.quick;
+  config.json_path = args.json_path;
+  if (args.paths.count("--hand")) config.hand_path = args.paths.at("--hand");
   if (config.quick) {
     config.can_apertures = {0.16};
     config.box_apertures = {0.20};

@@ -136,24 +136,10 @@ std::pair<double, int> TimePerConfiguration(int n, double min_seconds, F&& query
 }
 
 bool ParseArguments(int argc, char** argv, RunConfig& config) {
-  bool ok = true;
-  for (int i = 1; i < argc; ++i) {
-    const std::string_view arg = argv[i];
-    if (arg == "--quick") {
-      config.quick = true;
-    } else if (arg == "--json") {
-      if (i + 1 < argc) {
-        config.json_path = argv[++i];
-      } else {
-        std::fprintf(stderr, "collision_bench: error: --json needs a PATH\n");
-        ok = false;
-      }
-    } else {
-      std::fprintf(stderr, "collision_bench: error: unknown argument '%s'\n", argv[i]);
-      ok = false;
-    }
-  }
-  if (!ok) std::fprintf(stderr, "usage: collision_bench [--quick] [--json PATH]\n");
+  pushgrasp::bench::BenchArguments args;
+  const bool ok = pushgrasp::bench::ParseBenchArguments("collision_bench", argc, argv, {}, &args);
+  config.quick = args.quick;
+  config.json_path = args.json_path;
   if (config.quick) {
     config.configurations = 40;
     config.min_seconds = 0.02;

@@ -542,24 +542,10 @@ bool WriteJsonAtomically(const std::string& path, const Json& json) {
 /// Parses the command line; reports every problem (as "region_bench: error: ...") and returns
 /// false if there was one.
 bool ParseArguments(int argc, char** argv, RunConfig& config) {
-  bool ok = true;
-  for (int i = 1; i < argc; ++i) {
-    const std::string_view arg = argv[i];
-    if (arg == "--quick") {
-      config.quick = true;
-    } else if (arg == "--json") {
-      if (i + 1 < argc) {
-        config.json_path = argv[++i];
-      } else {
-        std::fprintf(stderr, "region_bench: error: --json needs a PATH\n");
-        ok = false;
-      }
-    } else {
-      std::fprintf(stderr, "region_bench: error: unknown argument '%s'\n", argv[i]);
-      ok = false;
-    }
-  }
-  if (!ok) std::fprintf(stderr, "usage: region_bench [--quick] [--json PATH]\n");
+  pushgrasp::bench::BenchArguments args;
+  const bool ok = pushgrasp::bench::ParseBenchArguments("region_bench", argc, argv, {}, &args);
+  config.quick = args.quick;
+  config.json_path = args.json_path;
   if (config.quick) {
     config.min_seconds = 0.02;
     config.min_repetitions = 3;

@@ -62,19 +62,11 @@ void AddShelf(CollisionWorld* world) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  bool quick = false;
-  std::string json_path, data = PUSHGRASP_SOURCE_DATA_DIR;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    if (arg == "--quick") {
-      quick = true;
-    } else if ((arg == "--json" || arg == "--data") && i + 1 < argc) {
-      (arg == "--json" ? json_path : data) = argv[++i];
-    } else {
-      std::fprintf(stderr, "usage: robot_bench [--quick] [--json PATH] [--data DIR]\n");
-      return 2;
-    }
-  }
+  pushgrasp::bench::BenchArguments args;
+  if (!pushgrasp::bench::ParseBenchArguments("robot_bench", argc, argv, {"--data"}, &args)) return 2;
+  const bool quick = args.quick;
+  const std::string& json_path = args.json_path;
+  const std::string data = args.paths.count("--data") ? args.paths.at("--data") : PUSHGRASP_SOURCE_DATA_DIR;
   const std::string folder = data + "/robots/wam";
   RobotModel model = LoadUrdf(folder + "/wam7.urdf", {{{"wam_description", folder}}, {}}).model;
   KinematicChain chain(model, "wam_base", "bhand_grasp_frame");

@@ -64,22 +64,33 @@ std::vector<Pose> SamplePoses(const SlicedRegion& region, int count, std::mt1993
   return poses;
 }
 
-/// Simulates `pose` at every extreme; returns a description of the first failure, or "".
-std::string CheckCaptured(const ObjectShape& shape, const PusherProfile& profile, const PushParameterRanges& ranges,
-                          const Pose& pose, double distance, double slack) {
+/// Simulates `pose` at every extreme for `max_travel`; returns a description of the first
+/// simulation `succeeded` refuses, or "".
+template <class Succeeded>
+std::string CheckAtExtremes(const ObjectShape& shape, const PusherProfile& profile, const PushParameterRanges& ranges,
+                            const Pose& pose, double max_travel, Succeeded succeeded) {
   SimulationOptions options;
   options.record_trajectory = false;
-  options.max_travel = distance + slack;
+  options.max_travel = max_travel;
   for (const PushParameters& params : ranges.Extremes()) {
     const SimulationResult r = SimulatePush(shape, {0, pose.x, pose.y, pose.theta}, profile, params, options);
-    if (r.outcome != PushOutcome::kCaptured || r.capture_travel > distance + slack) {
+    if (!succeeded(r)) {
       std::ostringstream why;
       why << "pose (" << pose.x << ", " << pose.y << ", " << pose.theta << ") mu " << params.mu << " c " << params.c
-          << ": " << ToString(r.outcome) << " at travel " << r.final_pose.travel;
+          << ": " << ToString(r.outcome) << " at travel " << r.final_pose.travel << ", first contact at "
+          << r.first_contact_travel;
       return why.str();
     }
   }
   return "";
+}
+
+/// Captured within distance + slack at every extreme.
+std::string CheckCaptured(const ObjectShape& shape, const PusherProfile& profile, const PushParameterRanges& ranges,
+                          const Pose& pose, double distance, double slack) {
+  return CheckAtExtremes(shape, profile, ranges, pose, distance + slack, [&](const SimulationResult& r) {
+    return r.outcome == PushOutcome::kCaptured && r.capture_travel <= distance + slack;
+  });
 }
 
 struct Case {
@@ -219,24 +230,13 @@ TEST(CaptureSoundnessTest, CylinderSweepPosesStayInFrontAndInsideNu) {
   EXPECT_EQ(outside, 0);
 }
 
-/// Simulates a sweep of `pose` at every extreme; returns a description of the first pose that
-/// the sweep does not touch within `distance` or that is lost before it ends, or "".
+/// Touched within the sweep distance and not lost (escaped or jammed) before it ends, at every
+/// extreme.
 std::string CheckSwept(const ObjectShape& shape, const PusherProfile& profile, const PushParameterRanges& ranges,
                        const Pose& pose, double distance) {
-  SimulationOptions options;
-  options.record_trajectory = false;
-  options.max_travel = distance;
-  for (const PushParameters& params : ranges.Extremes()) {
-    const SimulationResult r = SimulatePush(shape, {0, pose.x, pose.y, pose.theta}, profile, params, options);
-    if (r.outcome != PushOutcome::kMaxTravel || !(r.first_contact_travel <= distance)) {
-      std::ostringstream why;
-      why << "pose (" << pose.x << ", " << pose.y << ", " << pose.theta << ") mu " << params.mu << " c " << params.c
-          << ": " << ToString(r.outcome) << " at travel " << r.final_pose.travel << ", first contact at "
-          << r.first_contact_travel;
-      return why.str();
-    }
-  }
-  return "";
+  return CheckAtExtremes(shape, profile, ranges, pose, distance, [&](const SimulationResult& r) {
+    return r.outcome == PushOutcome::kMaxTravel && r.first_contact_travel <= distance;
+  });
 }
 
 TEST(CaptureSoundnessTest, BoxSweepPosesInsideAreTouchedAndKeptAtEveryExtreme) {
