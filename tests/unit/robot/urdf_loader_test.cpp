@@ -193,6 +193,15 @@ TEST_F(UrdfLoaderTest, AllMeshProblemsAreReportedTogether) {
   EXPECT_EQ(d.size(), 2u) << testing::Joined(d);
 }
 
+TEST(MeshLoaderTest, ColladaFilesLoadWithTheirNodeTransforms) {
+  const geometry::TriangleMesh cube = LoadMeshFile(kFixtures / "cube.dae", {0.1, 0.2, 0.3});
+  EXPECT_TRUE(cube.IsClosed());
+  EXPECT_NEAR(cube.SignedVolume(), 0.1 * 0.2 * 0.3, 1e-12);
+  // The node moves the unit cube up by 0.5 before the scale: z in [0, 1] * 0.3.
+  EXPECT_NEAR(cube.Bounds().min().z(), 0.0, 1e-12);
+  EXPECT_NEAR(cube.Bounds().max().z(), 0.3, 1e-12);
+}
+
 TEST(MeshLoaderTest, UnreadableAndMissingFilesNameThePath) {
   try {
     LoadMeshFile(kFixtures / "not_a_mesh.stl");
