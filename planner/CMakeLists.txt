@@ -5,6 +5,7 @@ add_library(pushgrasp_planner
   scene.cpp
   hand_file.cpp
   robot_file.cpp
+  collision_scene.cpp
   simulation_file.cpp
   region_report.cpp
 )

@@ -70,7 +70,7 @@ target_compile_definitions(robot_property_tests PRIVATE PUSHGRASP_SOURCE_DATA_DI
 # live in tests/data; the data dir is also compiled in for runs outside ctest.
 pushgrasp_test(planner_unit_tests
   SOURCES unit/planner/scene_test.cpp unit/planner/hand_file_test.cpp unit/planner/region_report_test.cpp
-          unit/planner/simulation_file_test.cpp unit/planner/robot_file_test.cpp unit/apps/cli_test.cpp unit/apps/simulate_command_test.cpp
+          unit/planner/simulation_file_test.cpp unit/planner/robot_file_test.cpp unit/planner/collision_scene_test.cpp unit/apps/cli_test.cpp unit/apps/simulate_command_test.cpp
           unit/apps/capture_command_test.cpp unit/apps/robot_command_test.cpp
   LIBS pushgrasp::planner pushgrasp_cli nlohmann_json::nlohmann_json)
 target_compile_definitions(planner_unit_tests PRIVATE

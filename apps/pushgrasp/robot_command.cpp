@@ -5,12 +5,15 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <optional>
 
 #include "apps/pushgrasp/cli.hpp"
 #include "apps/pushgrasp/drawing.hpp"
 #include "geometry/polygon_set.hpp"
 #include "geometry/svg.hpp"
+#include "planner/collision_scene.hpp"
 #include "planner/robot_file.hpp"
+#include "planner/scene.hpp"
 
 namespace pushgrasp::apps {
 
@@ -48,18 +51,6 @@ Eigen::VectorXd Configuration(const RobotArguments& args, const robot::Kinematic
   return q;
 }
 
-/// Every moving joint outside the chain (the fingers) at 0, clamped into its limits.
-Eigen::VectorXd TreeVariables(const robot::RobotModel& model, const robot::TreeKinematics& tree,
-                              const robot::KinematicChain& chain, const Eigen::VectorXd& q) {
-  Eigen::VectorXd v = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(tree.VariableNames().size()));
-  for (std::size_t i = 0; i < tree.VariableNames().size(); ++i) {
-    const robot::Joint* j = model.FindJoint(tree.VariableNames()[i]);
-    v[static_cast<Eigen::Index>(i)] = std::clamp(0.0, j->lower, j->upper);
-  }
-  for (int k = 0; k < chain.Dof(); ++k) v[tree.VariableIndex(chain.JointNames()[static_cast<std::size_t>(k)])] = q[k];
-  return v;
-}
-
 }  // namespace
 
 CLI::App* RegisterRobot(CLI::App& app, RobotArguments& args) {
@@ -72,6 +63,8 @@ CLI::App* RegisterRobot(CLI::App& app, RobotArguments& args) {
       "Exit codes: 0 ok; 2 bad arguments or a bad robot, URDF, mesh or hand file; 1 an internal error or an\n"
       "unwritable output.");
   robot->add_option("robot", args.robot, "robot description file (YAML)")->capture_default_str();
+  robot->add_option("--scene", args.scene, "take the robot and its base from this scene, draw it, check penetrations")
+      ->type_name("PATH");
   robot->add_option("--q", args.q, "the chain's joint values (rad or m), base to tool; default all 0")->type_name("Q...");
   robot->add_option("--base", args.base, "the base pose in the world: x y (m) yaw (rad)")->expected(3)->type_name("X Y YAW");
   robot->add_option("--json", args.json, "where to write the link poses")->capture_default_str()->type_name("PATH");
@@ -84,18 +77,49 @@ int RunRobot(const RobotArguments& args, std::ostream& out) {
   for (const double b : args.base) {
     if (!std::isfinite(b)) throw UsageError("--base needs three finite numbers X Y YAW");
   }
-  const planner::LoadedRobot robot = planner::LoadRobot(args.robot);
-  const robot::KinematicChain& chain = robot.chain;
-  const Eigen::VectorXd q = Configuration(args, chain);
+  std::optional<planner::Scene> scene;
+  std::string description = args.robot;
   Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
   base.translation() = Eigen::Vector3d(args.base[0], args.base[1], 0);
   base.linear() = Eigen::AngleAxisd(args.base[2], Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  const robot::TreeKinematics tree(robot.model);
-  const std::vector<Eigen::Isometry3d> poses = tree.LinkPoses(TreeVariables(robot.model, tree, chain, q), base);
+  if (!args.scene.empty()) {
+    scene = planner::LoadScene(args.scene);
+    if (!scene->robot) throw UsageError("--scene: '" + args.scene + "' has no robot section");
+    if (args.base != RobotArguments{}.base) throw UsageError("--base and --scene both give the base pose");
+    description = scene->robot->description;
+    base = scene->robot->base;
+  }
+  const planner::LoadedRobot robot = planner::LoadRobot(description);
+  const robot::KinematicChain& chain = robot.chain;
+  const Eigen::VectorXd q = Configuration(args, chain);
+  const robot::Arm arm(robot.model, chain, base);
+  const std::vector<Eigen::Isometry3d> poses = arm.LinkPoses(q);
   const Eigen::Isometry3d tool = chain.ToolPose(q);
 
-  // The picture: each link's collision vertices projected on the floor, as a convex hull.
+  // What the arm penetrates in the scene, objects at their estimates.
+  Json penetrations;
+  std::string penetration_summary;
   geometry::SvgDocument svg(kPictureWidthPx, kPictureMargin);
+  if (scene) {
+    const planner::CollisionScene world = planner::BuildCollisionScene(*scene, arm, planner::ObjectPlacement::kAtEstimate);
+    const robot::CollisionWorld::Penetrations hit = world.world.RobotPenetrations(poses);
+    Json objects = Json::array();
+    for (const int id : hit.objects) objects.push_back(world.object_names[static_cast<std::size_t>(id)]);
+    penetrations = {{"support", hit.static_hit}, {"objects", objects}};
+    penetration_summary = hit.Free() ? "free" : std::string(hit.static_hit ? "the support " + scene->support.name : "");
+    for (const int id : hit.objects) {
+      if (!penetration_summary.empty()) penetration_summary += ", ";
+      penetration_summary += world.object_names[static_cast<std::size_t>(id)];
+    }
+    svg.AddPolygons(scene->support.area.ToDoubles(), Style("#f2efe6", 1.0, "#8c7b5a", 1.0));
+    for (const planner::SceneObject& object : scene->objects) {
+      const bool hit_here = std::find(objects.begin(), objects.end(), object.name) != objects.end();
+      svg.AddPolygons(planner::FootprintAtEstimateOuter(object).ToDoubles(),
+                      hit_here ? Style("#d62728", 0.6, "#7f0000", 1.2) : Style("#bdbdbd", 0.8, "#525252", 1.0));
+    }
+  }
+
+  // The picture: each link's collision vertices projected on the floor, as a convex hull.
   const geometry::SvgStyle link_style = Style("#9ecae1", 0.55, "#08519c", 1.0);
   Json links = Json::array();
   for (std::size_t i = 0; i < robot.model.links.size(); ++i) {
@@ -106,7 +130,17 @@ int RunRobot(const RobotArguments& args, std::ostream& out) {
     for (const geometry::Vec3& v : link.collision.vertices) projected.push_back((poses[i] * v).head<2>());
     svg.AddPolygons(geometry::PolygonSet::ConvexHullOf(projected).ToDoubles(), link_style);
   }
-  const Eigen::Isometry3d tool_world = base * tool;
+  // Penetrated objects again on top of the arm, outlined, so that the arm does not hide them.
+  if (scene) {
+    for (const planner::SceneObject& object : scene->objects) {
+      if (std::find(penetrations["objects"].begin(), penetrations["objects"].end(), object.name) ==
+          penetrations["objects"].end()) {
+        continue;
+      }
+      svg.AddPolygons(planner::FootprintAtEstimateOuter(object).ToDoubles(), Style("none", 1.0, "#d62728", 2.0));
+    }
+  }
+  const Eigen::Isometry3d tool_world = arm.ToolPose(q);
   svg.AddPoint(tool_world.translation().head<2>(), Style("#d62728", 1.0, "#d62728", 1.0), 4);
   svg.AddPoint(base.translation().head<2>(), Style("#333333", 1.0, "#333333", 1.0), 4);
   // Axis arrows of the base, 10 cm: x red, y green.
@@ -118,7 +152,10 @@ int RunRobot(const RobotArguments& args, std::ostream& out) {
   svg.AddLegendEntry("tool frame '" + chain.ToolLink() + "' at " + Vector(tool_world.translation()) + " m",
                      Style("#d62728", 1.0, "#d62728", 1.0));
   svg.AddLegendEntry("base '" + chain.BaseLink() + "' (x red, y green)", Style("#333333", 1.0, "#333333", 1.0));
-  ReserveLegendBand(3, kPictureWidthPx, kPictureMargin, svg);
+  if (scene) {
+    svg.AddLegendEntry("scene objects at their estimates (red: penetrated by the arm)", Style("#bdbdbd", 0.8, "#525252", 1.0));
+  }
+  ReserveLegendBand(scene ? 4 : 3, kPictureWidthPx, kPictureMargin, svg);
   svg.SetTitle(robot.description.name + " top-down at q = [" + [&] {
     std::string s;
     for (int k = 0; k < chain.Dof(); ++k) s += (k ? ", " : "") + Fixed(q[k], 2);
@@ -142,6 +179,8 @@ int RunRobot(const RobotArguments& args, std::ostream& out) {
                      {"chain", std::move(joints)},
                      {"tool_pose_in_base", PoseJson(tool)},
                      {"links", std::move(links)},
+                     {"scene", scene ? Json(args.scene) : Json(nullptr)},
+                     {"penetrations", scene ? penetrations : Json(nullptr)},
                      {"warnings", robot.warnings}};
   const std::vector<OutputFile> files = {{args.json, JsonFileText(json)}, {args.svg, svg.ToString()}};
   WriteFilesAtomically(files);
@@ -159,6 +198,7 @@ int RunRobot(const RobotArguments& args, std::ostream& out) {
   out << "tool in base frame: position " << Vector(tool.translation()) << " m, rotation " << Fixed(turn.angle(), 4)
       << " rad about " << Vector(turn.axis()) << "\n";
   out << "hand: " << robot.hand.name << " (" << robot.hand.apertures.size() << " apertures)\n";
+  if (scene) out << "in scene '" << scene->name << "': " << penetration_summary << "\n";
   PrintWritten(files, out);
   return kExitOk;
 }

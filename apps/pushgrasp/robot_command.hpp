@@ -1,8 +1,11 @@
 #pragma once
-/// `pushgrasp robot [ROBOT.yaml] [--q Q1 ... QN] [--base X Y YAW] [--json PATH] [--svg PATH]`:
-/// loads a robot description (planner/robot_file.hpp), prints its arm chain with joint limits
-/// and the tool pose at a configuration (forward kinematics), and writes the link poses as JSON
-/// and the arm's top-down footprint (each link's collision mesh projected on the floor) as SVG.
+/// `pushgrasp robot [ROBOT.yaml] [--scene SCENE.yaml] [--q Q1 ... QN] [--base X Y YAW] [--json
+/// PATH] [--svg PATH]`: loads a robot description (planner/robot_file.hpp), prints its arm chain
+/// with joint limits and the tool pose at a configuration (forward kinematics), and writes the
+/// link poses as JSON and the arm's top-down footprint (each link's collision mesh projected on
+/// the floor) as SVG. With a scene, the robot and its base come from the scene's `robot`
+/// section, the scene is drawn under the arm, and what the arm penetrates there (support,
+/// objects at their estimates; Embree world, planner/collision_scene.hpp) is reported.
 
 #include <ostream>
 #include <string>
@@ -14,6 +17,7 @@ namespace pushgrasp::apps {
 
 struct RobotArguments {
   std::string robot = "data/robots/wam.yaml";
+  std::string scene;                          ///< optional: robot, base and obstacles from a scene
   std::vector<double> q;                      ///< chain joint values; empty: all zero
   std::vector<double> base = {0.0, 0.0, 0.0};  ///< x, y (m) and yaw (rad) of the base in the world
   std::string json = "out/robot.json";

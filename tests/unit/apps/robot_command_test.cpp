@@ -66,16 +66,42 @@ TEST_F(RobotCommandTest, PrintsAndWritesTheChainLimitsAndForwardKinematics) {
   EXPECT_TRUE(fs::file_size(Svg()) > 1000);
 }
 
+TEST_F(RobotCommandTest, WithASceneTheArmStandsOnItsBaseAndReportsWhatItPenetrates) {
+  const fs::path scene = fs::path(PUSHGRASP_SOURCE_DATA_DIR) / "scenes" / "tabletop.yaml";
+  // The hand reaches down onto the can in the middle of the table.
+  ASSERT_EQ(Run({"--scene", scene.string(), "--q", "0", "1.0", "0", "1.5", "0", "0.6", "0"}), kExitOk) << err_.str();
+  std::ifstream in(Json());
+  const nlohmann::json json = nlohmann::json::parse(in);
+  EXPECT_EQ(json["penetrations"]["objects"], nlohmann::json::array({"can"}));
+  EXPECT_FALSE(json["penetrations"]["support"].get<bool>());
+  EXPECT_NEAR(json["base_pose"]["position"][1].get<double>(), -0.7, 1e-12);  // the scene's base
+  EXPECT_NE(out_.str().find("in scene 'tabletop': can"), std::string::npos) << out_.str();
+  // Folded up, the arm touches nothing.
+  ASSERT_EQ(Run({"--scene", scene.string(), "--q", "0", "-0.8", "0", "2.6", "0", "0.3", "0"}), kExitOk) << err_.str();
+  EXPECT_NE(out_.str().find("in scene 'tabletop': free"), std::string::npos) << out_.str();
+}
+
 TEST_F(RobotCommandTest, BadInputGivesExitCode2AndWritesNothing) {
   const fs::path bad = dir_ / "bad" / "robot.yaml";
   fs::create_directories(bad.parent_path());
   std::ofstream(bad) << "name: r\nurdf: none.urdf\nbase_link: a\ntool_lnk: b\n";
+  // The default scene without its robot section.
+  const fs::path no_robot = dir_ / "bad" / "scene.yaml";
+  {
+    std::ifstream scene_in(fs::path(PUSHGRASP_SOURCE_DATA_DIR) / "scenes" / "tabletop.yaml");
+    std::stringstream text;
+    text << scene_in.rdbuf();
+    std::ofstream(no_robot) << text.str().substr(0, text.str().find("robot:"));
+  }
   const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
       {{kRobot.string(), "--q", "0", "0"}, "--q needs 7 values (7 chain joints), got 2"},
       {{kRobot.string(), "--q", "0", "0", "0", "4", "0", "0", "0"}, "--q: wam_j4 = 4 is outside its limits [-0.9, 3.1]"},
       {{kRobot.string(), "--base", "0", "nan", "0"}, "--base needs three finite numbers"},
       {{bad.string()}, "robot.yaml:4:1: error: unknown field 'tool_lnk' (did you mean 'tool_link'?)"},
       {{(dir_ / "absent.yaml").string()}, "absent.yaml: error:"},
+      {{"--scene", (fs::path(PUSHGRASP_SOURCE_DATA_DIR) / "scenes" / "tabletop.yaml").string(), "--base", "1", "0", "0"},
+       "--base and --scene both give the base pose"},
+      {{"--scene", no_robot.string()}, "has no robot section"},
   };
   for (const auto& [args, message] : cases) {
     EXPECT_EQ(Run(args), kExitBadInput) << message;
