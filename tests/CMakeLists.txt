@@ -39,7 +39,7 @@ pushgrasp_test(regions_unit_tests
 # errors, not statistics: it simulates fewer poses, traces one box slice instead of four, and
 # leaves the area estimates (pure arithmetic over many more simulations) to the Release run.
 if(PUSHGRASP_SANITIZE)
-  set(PUSHGRASP_SOUNDNESS_ENV "PUSHGRASP_SOUNDNESS_SAMPLES=300;PUSHGRASP_SOUNDNESS_BOX_CASES=1")
+  set(PUSHGRASP_SOUNDNESS_ENV "PUSHGRASP_SOUNDNESS_SAMPLES=1000;PUSHGRASP_SOUNDNESS_BOX_CASES=1")
   set(PUSHGRASP_SOUNDNESS_FILTER TEST_FILTER "CaptureSoundnessTest.*")
 endif()
 pushgrasp_test(capture_soundness_tests
