@@ -1,9 +1,11 @@
 #pragma once
 // What the benchmarks share: their command line (--quick, --json PATH and named PATH options),
-// and writing their JSON results without ever leaving half a file.
+// median timing, and writing their JSON results without ever leaving half a file.
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -37,6 +39,30 @@ bool WriteJsonAtomically(const std::string& program, const std::string& path, co
     return false;
   }
   return true;
+}
+
+/// A median call time and how many calls it was taken over.
+struct Timing {
+  double median_us = 0;
+  int repetitions = 0;
+};
+
+/// Median wall time of `run`, each call timed on its own, repeated until both the time budget
+/// and the repetition count are reached.
+template <class F>
+Timing TimeMedian(int min_repetitions, double min_seconds, F&& run) {
+  using Clock = std::chrono::steady_clock;
+  std::vector<double> call_us;
+  const Clock::time_point start = Clock::now();
+  while (static_cast<int>(call_us.size()) < min_repetitions ||
+         std::chrono::duration<double>(Clock::now() - start).count() < min_seconds) {
+    const Clock::time_point t0 = Clock::now();
+    run();
+    call_us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
+  }
+  const auto middle = call_us.begin() + static_cast<std::ptrdiff_t>(call_us.size() / 2);
+  std::nth_element(call_us.begin(), middle, call_us.end());
+  return {*middle, static_cast<int>(call_us.size())};
 }
 
 /// What a benchmark was asked for.

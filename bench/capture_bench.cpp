@@ -87,27 +87,8 @@ struct RunConfig {
   int min_repetitions = 5;
 };
 
-struct Timing {
-  double median_us = 0;
-  int repetitions = 0;
-};
-
-/// Median wall time of `run`, each call timed on its own, repeated until both the time budget
-/// and the repetition count are reached.
-template <class F>
-Timing TimeMedian(int min_repetitions, double min_seconds, F&& run) {
-  std::vector<double> call_us;
-  const Clock::time_point start = Clock::now();
-  while (static_cast<int>(call_us.size()) < min_repetitions ||
-         std::chrono::duration<double>(Clock::now() - start).count() < min_seconds) {
-    const Clock::time_point t0 = Clock::now();
-    run();
-    call_us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
-  }
-  const auto middle = call_us.begin() + static_cast<std::ptrdiff_t>(call_us.size() / 2);
-  std::nth_element(call_us.begin(), middle, call_us.end());
-  return {*middle, static_cast<int>(call_us.size())};
-}
+using pushgrasp::bench::TimeMedian;
+using pushgrasp::bench::Timing;
 
 double ElapsedSeconds(Clock::time_point since) {
   return std::chrono::duration<double>(Clock::now() - since).count();

@@ -17,6 +17,7 @@
 #include <string>
 #include <string_view>
 #include <system_error>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -77,26 +78,12 @@ struct RunConfig {
   int cases_per_delta = 200;
 };
 
-struct Timing {
-  double median_us = 0;
-  int repetitions = 0;
-};
+using pushgrasp::bench::Timing;
 
-/// Median wall time of `run`, each call timed on its own, repeated until both the time budget
-/// and the repetition count are reached.
+/// TimeMedian with the run's repetition count and time budget.
 template <class F>
 Timing TimeMedian(const RunConfig& config, F&& run) {
-  std::vector<double> call_us;
-  const Clock::time_point start = Clock::now();
-  while (static_cast<int>(call_us.size()) < config.min_repetitions ||
-         std::chrono::duration<double>(Clock::now() - start).count() < config.min_seconds) {
-    const Clock::time_point t0 = Clock::now();
-    run();
-    call_us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
-  }
-  const auto middle = call_us.begin() + static_cast<std::ptrdiff_t>(call_us.size() / 2);
-  std::nth_element(call_us.begin(), middle, call_us.end());
-  return {*middle, static_cast<int>(call_us.size())};
+  return pushgrasp::bench::TimeMedian(config.min_repetitions, config.min_seconds, std::forward<F>(run));
 }
 
 double ElapsedMs(Clock::time_point since) {
