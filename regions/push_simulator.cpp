@@ -3,6 +3,7 @@
 #include <Eigen/LU>
 #include <Eigen/QR>
 #include <algorithm>
+#include <utility>
 #include <cmath>
 #include <cstdint>
 #include <sstream>
@@ -473,6 +474,17 @@ void ForEachFeature(const Body& body, const Placed& placed, std::span<const Part
   }
 }
 
+/// The interval the object's placed core vertices cover along `d`.
+std::pair<double, double> ProjectedCore(const Body& body, const Placed& placed, const Vector2d& d) {
+  double lo = kInfinity, hi = -kInfinity;
+  for (int i = 0; i < body.n; ++i) {
+    const double x = placed.v[static_cast<std::size_t>(i)].dot(d);
+    lo = std::min(lo, x);
+    hi = std::max(hi, x);
+  }
+  return {lo, hi};
+}
+
 /// A lower bound on the gap of every feature pair between the object and `part`: the
 /// separation of their projections on the part's normal and direction (on x and y for a point
 /// part), less the roundings. Where it is positive the cores are disjoint, so no pair of the
@@ -480,12 +492,7 @@ void ForEachFeature(const Body& body, const Placed& placed, std::span<const Part
 double GapLowerBound(const Body& body, const Placed& placed, const PartData& part) {
   double separation = -kInfinity;
   auto axis = [&](const Vector2d& d) {
-    double lo = kInfinity, hi = -kInfinity;
-    for (int i = 0; i < body.n; ++i) {
-      const double x = placed.v[static_cast<std::size_t>(i)].dot(d);
-      lo = std::min(lo, x);
-      hi = std::max(hi, x);
-    }
+    const auto [lo, hi] = ProjectedCore(body, placed, d);
     const double a = part.a.dot(d), b = part.b.dot(d);
     separation = std::max(separation, std::max(std::min(a, b) - hi, lo - std::max(a, b)));
   };
@@ -532,12 +539,7 @@ struct FeatureList {
 double CoreOverlapDepth(const Body& body, const Placed& placed, const PartData& part) {
   double depth = kInfinity;
   auto axis = [&](const Vector2d& dir) {
-    double lo = kInfinity, hi = -kInfinity;
-    for (int i = 0; i < body.n; ++i) {
-      const double x = placed.v[static_cast<std::size_t>(i)].dot(dir);
-      lo = std::min(lo, x);
-      hi = std::max(hi, x);
-    }
+    const auto [lo, hi] = ProjectedCore(body, placed, dir);
     const double a = part.a.dot(dir), b = part.b.dot(dir);
     // The shorter of the two translations along dir that separate the projections.
     depth = std::min(depth, std::min(hi - std::min(a, b), std::max(a, b) - lo));
