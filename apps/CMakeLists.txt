@@ -10,7 +10,7 @@ add_library(pushgrasp_cli
   pushgrasp/robot_command.cpp
 )
 target_link_libraries(pushgrasp_cli
-  PUBLIC pushgrasp::planner
+  PUBLIC pushgrasp::planner pushgrasp::planner_io
   PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json pushgrasp_warnings)
 target_compile_definitions(pushgrasp_cli PRIVATE PUSHGRASP_VERSION="${PROJECT_VERSION}")
 

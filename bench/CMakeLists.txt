@@ -4,7 +4,7 @@ target_link_libraries(region_bench PRIVATE pushgrasp::regions nlohmann_json::nlo
 # Capture regions against the paper's grid of simulated start poses. The hand file is read from
 # the source tree by default (--hand PATH overrides it).
 add_executable(capture_bench capture_bench.cpp)
-target_link_libraries(capture_bench PRIVATE pushgrasp::regions pushgrasp::planner nlohmann_json::nlohmann_json
+target_link_libraries(capture_bench PRIVATE pushgrasp::regions pushgrasp::planner_io nlohmann_json::nlohmann_json
   pushgrasp_warnings)
 target_compile_definitions(capture_bench PRIVATE PUSHGRASP_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 

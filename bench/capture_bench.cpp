@@ -25,12 +25,12 @@
 
 #include "bench/bench_io.hpp"
 #include "geometry/polygon_set.hpp"
-#include "planner/hand_file.hpp"
+#include "planner/io/hand_file.hpp"
 #include "regions/capture_region.hpp"
-#include "regions/hand_profile.hpp"
-#include "regions/object_shape.hpp"
-#include "regions/parameter_ranges.hpp"
-#include "regions/push_simulator.hpp"
+#include "regions/mechanics/hand_profile.hpp"
+#include "regions/mechanics/object_shape.hpp"
+#include "regions/mechanics/parameter_ranges.hpp"
+#include "regions/mechanics/push_simulator.hpp"
 #include "regions/sliced_region.hpp"
 
 namespace {
@@ -40,18 +40,18 @@ using pushgrasp::geometry::PolygonWithHoles2d;
 using pushgrasp::geometry::Ring2d;
 using pushgrasp::geometry::Vec2;
 using pushgrasp::regions::CaptureRegion;
-using pushgrasp::regions::HandGeometry;
-using pushgrasp::regions::ObjectShape;
-using pushgrasp::regions::PusherProfile;
+using pushgrasp::mechanics::HandGeometry;
+using pushgrasp::mechanics::ObjectShape;
+using pushgrasp::mechanics::PusherProfile;
 using pushgrasp::regions::PushGraspCapture;
 using pushgrasp::regions::PushGraspCaptureRegionInner;
-using pushgrasp::regions::PushOutcome;
-using pushgrasp::regions::PushParameterRanges;
-using pushgrasp::regions::PushParameters;
-using pushgrasp::regions::RoundedPolygon;
-using pushgrasp::regions::SimulatedPose;
-using pushgrasp::regions::SimulatePush;
-using pushgrasp::regions::SimulationOptions;
+using pushgrasp::mechanics::PushOutcome;
+using pushgrasp::mechanics::PushParameterRanges;
+using pushgrasp::mechanics::PushParameters;
+using pushgrasp::mechanics::RoundedPolygon;
+using pushgrasp::mechanics::SimulatedPose;
+using pushgrasp::mechanics::SimulatePush;
+using pushgrasp::mechanics::SimulationOptions;
 using pushgrasp::regions::Slice;
 using pushgrasp::regions::SlicedRegion;
 using pushgrasp::regions::ThetaInterval;

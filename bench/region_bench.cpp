@@ -25,7 +25,7 @@
 #include "bench/bench_io.hpp"
 #include "geometry/polygon_set.hpp"
 #include "regions/goal_region.hpp"
-#include "regions/object_shape.hpp"
+#include "regions/mechanics/object_shape.hpp"
 #include "regions/sliced_region.hpp"
 #include "regions/uncertainty_region.hpp"
 #include "regions/volume.hpp"
@@ -39,7 +39,7 @@ using pushgrasp::geometry::Vec2;
 using pushgrasp::regions::GoalRegionInner;
 using pushgrasp::regions::InUncertaintyEllipsoid;
 using pushgrasp::regions::MahalanobisRadius;
-using pushgrasp::regions::ObjectShape;
+using pushgrasp::mechanics::ObjectShape;
 using pushgrasp::regions::PoseGaussian;
 using pushgrasp::regions::Slice;
 using pushgrasp::regions::SlicedRegion;

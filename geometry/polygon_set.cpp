@@ -11,7 +11,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "geometry/errors.hpp"
+#include "geometry/errors/invalid_geometry.hpp"
 #include "geometry/internal/exact.hpp"
 
 namespace pushgrasp::geometry {

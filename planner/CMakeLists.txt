@@ -1,15 +1,26 @@
-# pushgrasp::planner — scenes and scene files, hand files, region reports; later the action library
-# and Reconfigure. yaml-cpp stays PRIVATE: no YAML type appears in a public header.
+# pushgrasp::planner — the planner proper: scenes, scenes in the robot's collision world, region
+# reports; later the action library, Reconfigure, validation and plan reports.
 add_library(pushgrasp_planner
-  yaml_reader.cpp
   scene.cpp
-  hand_file.cpp
-  robot_file.cpp
   collision_scene.cpp
-  simulation_file.cpp
   region_report.cpp
 )
 add_library(pushgrasp::planner ALIAS pushgrasp_planner)
 target_link_libraries(pushgrasp_planner
   PUBLIC pushgrasp::regions pushgrasp::robot
+  PRIVATE pushgrasp_warnings)
+
+# pushgrasp::planner_io — every file format in one place (io/): scene, hand, robot description
+# and push simulation files, on an internal YAML reader. yaml-cpp stays PRIVATE: no YAML type
+# appears in a public header.
+add_library(pushgrasp_planner_io
+  io/internal/yaml_reader.cpp
+  io/scene_file.cpp
+  io/hand_file.cpp
+  io/robot_file.cpp
+  io/simulation_file.cpp
+)
+add_library(pushgrasp::planner_io ALIAS pushgrasp_planner_io)
+target_link_libraries(pushgrasp_planner_io
+  PUBLIC pushgrasp::planner
   PRIVATE yaml-cpp pushgrasp_warnings)

@@ -10,17 +10,26 @@
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_invoke.h>
 
+#include "geometry/errors/contract.hpp"
+
 namespace pushgrasp::regions {
+
+using mechanics::HandGeometry;
+using mechanics::ObjectShape;
+using mechanics::PushOutcome;
+using mechanics::PushParameterRanges;
+using mechanics::PushParameters;
+using mechanics::RoundedSegment;
+using mechanics::SimulatePush;
+using mechanics::SimulationOptions;
+using mechanics::SimulationResult;
+using mechanics::kCircleSides;
 
 namespace {
 
 constexpr double kNever = -std::numeric_limits<double>::infinity();
 /// Half-width of the thin rectangle standing in for the segment the C-obstacle is swept along.
 constexpr double kSweepHalfWidth = 1e-9;
-
-void Require(bool ok, const std::string& message) {
-  if (!ok) throw std::invalid_argument("BoxCapture: " + message);
-}
 
 /// Outer polygon of the capsule of `part`.
 PolygonSet CapsuleOuter(const RoundedSegment& part) {
@@ -73,18 +82,18 @@ CaptureTrace MirroredTrace(const CaptureTrace& trace) {
 BoxCapture::BoxCapture(const ObjectShape& shape, const HandGeometry& hand, double aperture,
                        const PushParameterRanges& ranges, const BoxCaptureOptions& options, PushAction action)
     : shape_(shape), hand_(hand), action_(action), options_(options) {
-  Require(shape.kind() == ObjectShape::Kind::kBox, "the shape must be a box, got " + shape.Describe());
+  PUSHGRASP_REQUIRE(shape.kind() == ObjectShape::Kind::kBox, "the shape must be a box, got " + shape.Describe());
   const bool grasp = action == PushAction::kPushGrasp;
   profile_ = grasp ? hand.PushGraspProfile(aperture) : hand.SweepProfile(aperture);
   ranges.Validate(shape);
-  Require(options.theta_step > 0 && options.theta_resolution > 0, "theta_step and theta_resolution must be > 0");
-  Require(options.x_grid > 0 && options.x_resolution > 0 && options.x_resolution <= options.x_grid,
+  PUSHGRASP_REQUIRE(options.theta_step > 0 && options.theta_resolution > 0, "theta_step and theta_resolution must be > 0");
+  PUSHGRASP_REQUIRE(options.x_grid > 0 && options.x_resolution > 0 && options.x_resolution <= options.x_grid,
           "need 0 < x_resolution <= x_grid");
-  Require(options.y_tolerance > 0, "y_tolerance must be > 0");
-  Require(options.max_travel_after_contact > 0, "max_travel_after_contact must be > 0");
+  PUSHGRASP_REQUIRE(options.y_tolerance > 0, "y_tolerance must be > 0");
+  PUSHGRASP_REQUIRE(options.max_travel_after_contact > 0, "max_travel_after_contact must be > 0");
   options.simulation.Validate();
   const double narrow = std::min(shape.size_x(), shape.size_y());
-  Require(!grasp || narrow < aperture - 2 * hand.finger_radius,
+  PUSHGRASP_REQUIRE(!grasp || narrow < aperture - 2 * hand.finger_radius,
           "aperture " + std::to_string(aperture) + " m is too small for " + shape.Describe() +
               " (neither side fits between the fingers)");
   extremes_ = ranges.Extremes();
@@ -248,7 +257,7 @@ PolygonSet BoxCapture::CertainPenetrationInner(double depth) const {
 }
 
 PolygonSet BoxCapture::ContactBandOuter(const ThetaInterval& theta, double tolerance) const {
-  Require(std::isfinite(tolerance) && tolerance > 0, "the contact tolerance must be finite and > 0");
+  PUSHGRASP_REQUIRE(std::isfinite(tolerance) && tolerance > 0, "the contact tolerance must be finite and > 0");
   std::vector<PolygonSet> obstacles = ObstaclePiecesOuter(theta);
   const PolygonSet grow = PolygonSet::Rectangle({-tolerance, -tolerance}, {tolerance, tolerance});
   for (PolygonSet& piece : obstacles) piece = piece.MinkowskiSum(grow);

@@ -39,12 +39,19 @@
 #include <map>
 #include <vector>
 
-#include "regions/hand_profile.hpp"
-#include "regions/parameter_ranges.hpp"
+#include "regions/mechanics/hand_profile.hpp"
+#include "regions/mechanics/parameter_ranges.hpp"
 #include "regions/sliced_region.hpp"
-#include "regions/push_simulator.hpp"
+#include "regions/mechanics/push_simulator.hpp"
 
 namespace pushgrasp::regions {
+
+using mechanics::HandGeometry;
+using mechanics::ObjectShape;
+using mechanics::PushParameterRanges;
+using mechanics::PushParameters;
+using mechanics::PusherProfile;
+using mechanics::SimulationOptions;
 
 struct BoxCaptureOptions {
   double theta_step = M_PI / 360;        ///< uniform theta samples per slice at this spacing (rad)

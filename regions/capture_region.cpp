@@ -6,16 +6,17 @@
 #include <stdexcept>
 #include <string>
 
+#include "geometry/errors/contract.hpp"
 #include "regions/box_capture.hpp"
 #include "regions/disk_capture.hpp"
 
 namespace pushgrasp::regions {
 
-namespace {
+using mechanics::HandGeometry;
+using mechanics::ObjectShape;
+using mechanics::PushParameterRanges;
 
-void Require(bool ok, const std::string& message) {
-  if (!ok) throw std::invalid_argument(message);
-}
+namespace {
 
 std::vector<ThetaInterval> Slicing(const ObjectShape& shape, const CaptureOptions& options) {
   return UniformSlicing(options.slices, shape.IsRotationallySymmetric());
@@ -50,7 +51,7 @@ struct PushGraspCapture::Impl {
   }
 
   CaptureRegion RegionOn(double distance, const std::vector<ThetaInterval>& slices) const {
-    Require(std::isfinite(distance) && distance >= 0, "push distance must be finite and >= 0");
+    PUSHGRASP_REQUIRE(std::isfinite(distance) && distance >= 0, "push distance must be finite and >= 0");
     CaptureRegion result;
     result.aperture = aperture;
     result.distance = distance;
@@ -99,7 +100,7 @@ int PushGraspCapture::Simulations() const {
 
 MinimumPushDistance PushGraspCapture::MinimumDistance(const SlicedRegion& uncertainty_in_hand,
                                                       double max_distance) const {
-  Require(std::isfinite(max_distance) && max_distance > 0, "max_distance must be finite and > 0");
+  PUSHGRASP_REQUIRE(std::isfinite(max_distance) && max_distance > 0, "max_distance must be finite and > 0");
   MinimumPushDistance result;
   if (uncertainty_in_hand.IsEmpty()) {
     result.possible = true;
@@ -167,8 +168,8 @@ MinimumPushDistance PushGraspCapture::MinimumDistance(const SlicedRegion& uncert
 }
 
 std::vector<UncertaintyAlongPush> PushGraspCapture::UncertaintyDuringPush(double distance, int steps) const {
-  Require(steps >= 1, "steps must be >= 1");
-  Require(std::isfinite(distance) && distance >= 0, "push distance must be finite and >= 0");
+  PUSHGRASP_REQUIRE(steps >= 1, "steps must be >= 1");
+  PUSHGRASP_REQUIRE(std::isfinite(distance) && distance >= 0, "push distance must be finite and >= 0");
   const SlicedRegion in_hand = InHandOuter(impl_->options.tolerance);
   std::vector<UncertaintyAlongPush> along;
   for (int k = 0; k <= steps; ++k) {
@@ -188,7 +189,7 @@ std::vector<UncertaintyAlongPush> PushGraspCapture::UncertaintyDuringPush(double
 }
 
 SlicedRegion PushGraspCapture::InHandOuter(double tolerance) const {
-  Require(std::isfinite(tolerance) && tolerance > 0, "tolerance must be finite and > 0");
+  PUSHGRASP_REQUIRE(std::isfinite(tolerance) && tolerance > 0, "tolerance must be finite and > 0");
   const Impl& m = *impl_;
   if (m.disk) {
     const double g = m.disk->GapHalfWidth() + tolerance, r = m.shape.radius();

@@ -11,12 +11,16 @@
 #include <string>
 #include <vector>
 
-#include "regions/hand_profile.hpp"
-#include "regions/parameter_ranges.hpp"
-#include "regions/object_shape.hpp"
+#include "regions/mechanics/hand_profile.hpp"
+#include "regions/mechanics/parameter_ranges.hpp"
+#include "regions/mechanics/object_shape.hpp"
 #include "regions/sliced_region.hpp"
 
 namespace pushgrasp::regions {
+
+using mechanics::HandGeometry;
+using mechanics::ObjectShape;
+using mechanics::PushParameterRanges;
 
 struct BoxCaptureOptions;
 

@@ -8,7 +8,12 @@
 #include <string>
 #include <vector>
 
+#include "geometry/errors/contract.hpp"
+
 namespace pushgrasp::regions {
+
+using geometry::Vec2;
+using mechanics::HandGeometry;
 
 using geometry::PolygonSet;
 using geometry::Ring2d;
@@ -23,10 +28,6 @@ constexpr double kMinTolerance = 1e-6;
 constexpr double kMinPiece = 1e-9;
 /// Vertical clearance required between the top and bottom chains of a piece.
 constexpr double kClearance = 1e-9;
-
-void Require(bool ok, const std::string& message) {
-  if (!ok) throw std::invalid_argument("DiskCapture: " + message);
-}
 
 /// Intersection of the lines p + s u and q + t v (not parallel).
 Vec2 LineIntersection(const Vec2& p, const Vec2& u, const Vec2& q, const Vec2& v) {
@@ -61,14 +62,14 @@ DiskCapture::DiskCapture(double radius, const HandGeometry& hand, double apertur
       rho_(radius + hand.finger_radius),
       palm_half_width_(hand.palm_width / 2),
       push_{radius, hand.finger_radius, mu_hi, c_hi} {
-  Require(std::isfinite(radius) && radius > 0, "radius must be finite and > 0, got " + std::to_string(radius));
-  Require(std::isfinite(mu_hi) && mu_hi >= 0, "mu_hi must be finite and >= 0, got " + std::to_string(mu_hi));
-  Require(std::isfinite(c_hi) && c_hi > 0 && c_hi <= radius,
+  PUSHGRASP_REQUIRE(std::isfinite(radius) && radius > 0, "radius must be finite and > 0, got " + std::to_string(radius));
+  PUSHGRASP_REQUIRE(std::isfinite(mu_hi) && mu_hi >= 0, "mu_hi must be finite and >= 0, got " + std::to_string(mu_hi));
+  PUSHGRASP_REQUIRE(std::isfinite(c_hi) && c_hi > 0 && c_hi <= radius,
           "c_hi must be in (0, radius]: no pressure distribution on a disk has c > R; got " + std::to_string(c_hi));
   hand.PushGraspProfile(aperture);  // validates the aperture against the hand
-  Require(half_aperture_ - rho_ > 0, "aperture " + std::to_string(aperture) + " m is too small for a disk of radius " +
+  PUSHGRASP_REQUIRE(half_aperture_ - rho_ > 0, "aperture " + std::to_string(aperture) + " m is too small for a disk of radius " +
                                          std::to_string(radius) + " m (need aperture/2 - finger_radius > radius)");
-  Require(tip_y_ >= radius, "the fingers are too short for this disk (need finger_length - finger_radius >= radius)");
+  PUSHGRASP_REQUIRE(tip_y_ >= radius, "the fingers are too short for this disk (need finger_length - finger_radius >= radius)");
 }
 
 double DiskCapture::Alpha(double x) const {
@@ -110,8 +111,8 @@ double DiskCapture::RequiredTravel(double x, double y) const {
 }
 
 DiskCapture::InnerPolygonResult DiskCapture::InnerPolygon(double distance, double tolerance) const {
-  Require(std::isfinite(distance), "push distance must be finite");
-  Require(tolerance > 0, "tolerance must be > 0");
+  PUSHGRASP_REQUIRE(std::isfinite(distance), "push distance must be finite");
+  PUSHGRASP_REQUIRE(tolerance > 0, "tolerance must be > 0");
   tolerance = std::max(tolerance, kMinTolerance);
   InnerPolygonResult result;
   const double d = distance - kMargin;  // the travel the top chain is computed for

@@ -24,10 +24,13 @@
 #include <optional>
 
 #include "geometry/polygon_set.hpp"
-#include "regions/hand_profile.hpp"
-#include "regions/pushing_model.hpp"
+#include "regions/mechanics/hand_profile.hpp"
+#include "regions/mechanics/pushing_model.hpp"
 
 namespace pushgrasp::regions {
+
+using mechanics::DiskPush;
+using mechanics::HandGeometry;
 
 class DiskCapture {
  public:

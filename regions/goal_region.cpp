@@ -5,6 +5,8 @@
 
 namespace pushgrasp::regions {
 
+using mechanics::ObjectShape;
+
 namespace {
 
 std::vector<ThetaInterval> GoalSlicing(const ObjectShape& shape, const GoalRegionOptions& options) {

@@ -3,11 +3,13 @@
 ///   StablePoses(o, S): poses whose footprint lies on the support polygon S.
 ///   G = StablePoses(o) - NGR: ... and whose footprint stays out of the negative goal region.
 
-#include "regions/object_shape.hpp"
+#include "regions/mechanics/object_shape.hpp"
 #include "regions/sliced_region.hpp"
 #include "regions/workspace_volume.hpp"
 
 namespace pushgrasp::regions {
+
+using mechanics::ObjectShape;
 
 /// A horizontal support surface: the polygon it offers (world frame) at height z.
 struct SupportSurface {

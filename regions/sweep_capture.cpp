@@ -5,19 +5,22 @@
 #include <stdexcept>
 #include <string>
 
+#include "geometry/errors/contract.hpp"
 #include "regions/box_capture.hpp"
 
 namespace pushgrasp::regions {
+
+using mechanics::HandGeometry;
+using mechanics::ObjectShape;
+using mechanics::PushParameterRanges;
+using mechanics::PusherProfile;
+using mechanics::RoundedSegment;
 
 namespace {
 
 /// Pulls the cylinder region's corners inside by this much, so that rounding can never put them
 /// out.
 constexpr double kMargin = 1e-9;
-
-void Require(bool ok, const std::string& message) {
-  if (!ok) throw std::invalid_argument("SweepCapture: " + message);
-}
 
 }  // namespace
 
@@ -42,7 +45,7 @@ struct SweepCapture::Impl {
   const RoundedSegment& Surface() const { return profile.parts.front(); }
 
   CaptureRegion RegionOn(double distance, const ThetaInterval& theta) const {
-    Require(std::isfinite(distance) && distance >= 0, "the sweep distance must be finite and >= 0");
+    PUSHGRASP_REQUIRE(std::isfinite(distance) && distance >= 0, "the sweep distance must be finite and >= 0");
     CaptureRegion result;
     result.aperture = aperture;
     result.distance = distance;
@@ -58,7 +61,7 @@ struct SweepCapture::Impl {
       return result;
     }
     const BoxCaptureOptions o = options.box ? *options.box : BoxCaptureOptions{};
-    Require(distance <= o.max_travel_after_contact,
+    PUSHGRASP_REQUIRE(distance <= o.max_travel_after_contact,
             "box sweep regions hold for sweeps up to max_travel_after_contact = " +
                 std::to_string(o.max_travel_after_contact) + " m, asked for " + std::to_string(distance) + " m");
     std::vector<Slice> out;
@@ -89,9 +92,9 @@ long long SweepCapture::Simulations() const { return impl_->box ? impl_->box->Si
 
 std::vector<UncertaintyAlongPush> SweepCapture::UncertaintyDuring(const SlicedRegion& uncertainty_in_sweep,
                                                                   double distance, int steps, double tolerance) const {
-  Require(std::isfinite(distance) && distance >= 0, "the sweep distance must be finite and >= 0");
-  Require(steps >= 1, "steps must be >= 1");
-  Require(std::isfinite(tolerance) && tolerance > 0, "tolerance must be finite and > 0");
+  PUSHGRASP_REQUIRE(std::isfinite(distance) && distance >= 0, "the sweep distance must be finite and >= 0");
+  PUSHGRASP_REQUIRE(steps >= 1, "steps must be >= 1");
+  PUSHGRASP_REQUIRE(std::isfinite(tolerance) && tolerance > 0, "tolerance must be finite and > 0");
   const ObjectShape& shape = impl_->shape;
   const geometry::Box2d extent = uncertainty_in_sweep.Projection().Bounds();
   // Untouched poses certainly do not overlap the surface: a footprint's inscribed disk may not

@@ -24,12 +24,16 @@
 #include <vector>
 
 #include "regions/capture_region.hpp"
-#include "regions/hand_profile.hpp"
-#include "regions/object_shape.hpp"
-#include "regions/parameter_ranges.hpp"
+#include "regions/mechanics/hand_profile.hpp"
+#include "regions/mechanics/object_shape.hpp"
+#include "regions/mechanics/parameter_ranges.hpp"
 #include "regions/sliced_region.hpp"
 
 namespace pushgrasp::regions {
+
+using mechanics::HandGeometry;
+using mechanics::ObjectShape;
+using mechanics::PushParameterRanges;
 
 /// Sweep capture regions of one object by the hand, in the sweep frame, for any sweep distance.
 /// The sweep profile does not depend on the aperture; it only has to be one the hand can take.

@@ -7,6 +7,8 @@
 
 namespace pushgrasp::regions {
 
+using mechanics::ObjectShape;
+
 namespace {
 
 double ChiSquareCdf(double x, int dof) {

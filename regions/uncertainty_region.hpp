@@ -8,10 +8,12 @@
 /// ones (their orientation is irrelevant, so U is the ellipse in (x, y) at every theta). The
 /// sigmas are along the world axes; dtheta is the wrapped angle difference.
 
-#include "regions/object_shape.hpp"
+#include "regions/mechanics/object_shape.hpp"
 #include "regions/sliced_region.hpp"
 
 namespace pushgrasp::regions {
+
+using mechanics::ObjectShape;
 
 /// A Gaussian pose estimate in the world frame (metres, radians).
 struct PoseGaussian {

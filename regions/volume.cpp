@@ -2,6 +2,8 @@
 
 namespace pushgrasp::regions {
 
+using mechanics::ObjectShape;
+
 PolygonSet FootprintVolumeOuter(const ObjectShape& shape, const SlicedRegion& poses, double tolerance) {
   // One union over every (slice ⊕ convex sweep piece): the per-slice unions of
   // SlicedRegion::SweptFootprintSumOuter would only be united again.

@@ -1,11 +1,13 @@
 #pragma once
 /// The Volume operator of the paper: the workspace an object occupies at every pose of a region.
 
-#include "regions/object_shape.hpp"
+#include "regions/mechanics/object_shape.hpp"
 #include "regions/sliced_region.hpp"
 #include "regions/workspace_volume.hpp"
 
 namespace pushgrasp::regions {
+
+using mechanics::ObjectShape;
 
 /// Outer bound on the area covered by the object's footprint at every pose of `poses`:
 /// the union over slices of slice ⊕ (footprint swept over the slice's theta interval).

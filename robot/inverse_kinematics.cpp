@@ -5,13 +5,11 @@
 #include <random>
 #include <stdexcept>
 
+#include "geometry/errors/contract.hpp"
+
 namespace pushgrasp::robot {
 
 namespace {
-
-void Require(bool ok, const std::string& message) {
-  if (!ok) throw std::invalid_argument(message);
-}
 
 bool Positive(double v) { return std::isfinite(v) && v > 0; }
 
@@ -31,26 +29,26 @@ Eigen::VectorXd Clamped(const KinematicChain& chain, const Eigen::VectorXd& q) {
 }  // namespace
 
 void IkOptions::Validate() const {
-  Require(Positive(position_tolerance), "ik: position_tolerance must be > 0");
-  Require(Positive(orientation_tolerance), "ik: orientation_tolerance must be > 0");
-  Require(max_iterations >= 1, "ik: max_iterations must be >= 1");
-  Require(restarts >= 0, "ik: restarts must be >= 0");
-  Require(Positive(damping), "ik: damping must be > 0");
-  Require(Positive(max_step), "ik: max_step must be > 0");
+  PUSHGRASP_REQUIRE(Positive(position_tolerance), "ik: position_tolerance must be > 0");
+  PUSHGRASP_REQUIRE(Positive(orientation_tolerance), "ik: orientation_tolerance must be > 0");
+  PUSHGRASP_REQUIRE(max_iterations >= 1, "ik: max_iterations must be >= 1");
+  PUSHGRASP_REQUIRE(restarts >= 0, "ik: restarts must be >= 0");
+  PUSHGRASP_REQUIRE(Positive(damping), "ik: damping must be > 0");
+  PUSHGRASP_REQUIRE(Positive(max_step), "ik: max_step must be > 0");
 }
 
 void CartesianPathOptions::Validate() const {
-  Require(Positive(waypoint_spacing), "cartesian path: waypoint_spacing must be > 0");
-  Require(Positive(tolerance), "cartesian path: tolerance must be > 0");
-  Require(Positive(max_joint_step), "cartesian path: max_joint_step must be > 0");
-  Require(checks_between >= 0, "cartesian path: checks_between must be >= 0");
+  PUSHGRASP_REQUIRE(Positive(waypoint_spacing), "cartesian path: waypoint_spacing must be > 0");
+  PUSHGRASP_REQUIRE(Positive(tolerance), "cartesian path: tolerance must be > 0");
+  PUSHGRASP_REQUIRE(Positive(max_joint_step), "cartesian path: max_joint_step must be > 0");
+  PUSHGRASP_REQUIRE(checks_between >= 0, "cartesian path: checks_between must be >= 0");
   ik.Validate();
 }
 
 IkResult SolveIk(const KinematicChain& chain, const Eigen::Isometry3d& target, const Eigen::VectorXd& seed_q,
                  const IkOptions& options) {
   options.Validate();
-  Require(seed_q.size() == chain.Dof(), "ik: the seed has " + std::to_string(seed_q.size()) + " values, the chain " +
+  PUSHGRASP_REQUIRE(seed_q.size() == chain.Dof(), "ik: the seed has " + std::to_string(seed_q.size()) + " values, the chain " +
                                             std::to_string(chain.Dof()) + " joints");
   std::mt19937_64 rng(options.seed);
   auto random_start = [&] {
@@ -128,9 +126,9 @@ IkResult SolveIk(const KinematicChain& chain, const Eigen::Isometry3d& target, c
 CartesianPath StraightLinePath(const KinematicChain& chain, const Eigen::VectorXd& q_start, const Vec3& direction,
                                double distance, const CartesianPathOptions& options) {
   options.Validate();
-  Require(std::isfinite(distance) && distance >= 0, "cartesian path: distance must be finite and >= 0");
-  Require(direction.allFinite() && direction.norm() > 1e-12, "cartesian path: direction must be a non-zero vector");
-  Require(chain.WithinLimits(q_start), "cartesian path: q_start is outside the joint limits");
+  PUSHGRASP_REQUIRE(std::isfinite(distance) && distance >= 0, "cartesian path: distance must be finite and >= 0");
+  PUSHGRASP_REQUIRE(direction.allFinite() && direction.norm() > 1e-12, "cartesian path: direction must be a non-zero vector");
+  PUSHGRASP_REQUIRE(chain.WithinLimits(q_start), "cartesian path: q_start is outside the joint limits");
   const Vec3 u = direction.normalized();
   const Eigen::Isometry3d start = chain.ToolPose(q_start);
   CartesianPath path;

@@ -4,13 +4,11 @@
 #include <map>
 #include <stdexcept>
 
+#include "geometry/errors/contract.hpp"
+
 namespace pushgrasp::robot {
 
 namespace {
-
-void Require(bool ok, const std::string& message) {
-  if (!ok) throw std::invalid_argument(message);
-}
 
 }  // namespace
 
@@ -33,11 +31,11 @@ Eigen::Isometry3d JointMotion(const Joint& joint, double q) {
 TreeKinematics::TreeKinematics(const RobotModel& model) : joints_(model.joints), links_(model.links.size()) {
   std::map<std::string, int> link_index;
   for (std::size_t i = 0; i < model.links.size(); ++i) link_index[model.links[i].name] = static_cast<int>(i);
-  Require(link_index.count(model.root_link) == 1, "kinematics: the root link '" + model.root_link + "' does not exist");
+  PUSHGRASP_REQUIRE(link_index.count(model.root_link) == 1, "kinematics: the root link '" + model.root_link + "' does not exist");
   root_ = link_index.at(model.root_link);
   std::map<std::string, int> variable_of;
   for (const Joint& j : joints_) {
-    Require(link_index.count(j.parent) && link_index.count(j.child),
+    PUSHGRASP_REQUIRE(link_index.count(j.parent) && link_index.count(j.child),
             "kinematics: joint '" + j.name + "' connects links that do not exist");
     if (j.IsMoving() && !j.mimic) {
       variable_of[j.name] = static_cast<int>(variable_names_.size());
@@ -48,7 +46,7 @@ TreeKinematics::TreeKinematics(const RobotModel& model) : joints_(model.joints),
   std::vector<int> parent_count(links_, 0);
   for (const Joint& j : joints_) ++parent_count[static_cast<std::size_t>(link_index.at(j.child))];
   for (std::size_t i = 0; i < links_; ++i) {
-    Require(parent_count[i] <= 1, "kinematics: link '" + model.links[i].name + "' has more than one parent joint");
+    PUSHGRASP_REQUIRE(parent_count[i] <= 1, "kinematics: link '" + model.links[i].name + "' has more than one parent joint");
   }
   std::vector<int> frontier = {root_};
   while (!frontier.empty()) {
@@ -60,7 +58,7 @@ TreeKinematics::TreeKinematics(const RobotModel& model) : joints_(model.joints),
         Step step{static_cast<int>(k), link, link_index.at(j.child), -1, 1, 0};
         if (j.IsMoving()) {
           const std::string& driver = j.mimic ? j.mimic->joint : j.name;
-          Require(variable_of.count(driver) == 1, "kinematics: joint '" + j.name + "' follows '" + driver +
+          PUSHGRASP_REQUIRE(variable_of.count(driver) == 1, "kinematics: joint '" + j.name + "' follows '" + driver +
                                                       "', which is not a moving joint");
           step.variable = variable_of.at(driver);
           if (j.mimic) {
@@ -83,7 +81,7 @@ int TreeKinematics::VariableIndex(const std::string& joint) const {
 
 std::vector<Eigen::Isometry3d> TreeKinematics::LinkPoses(const Eigen::VectorXd& variables,
                                                          const Eigen::Isometry3d& base) const {
-  Require(variables.size() == static_cast<Eigen::Index>(variable_names_.size()),
+  PUSHGRASP_REQUIRE(variables.size() == static_cast<Eigen::Index>(variable_names_.size()),
           "kinematics: expected " + std::to_string(variable_names_.size()) + " joint values, got " +
               std::to_string(variables.size()));
   std::vector<Eigen::Isometry3d> poses(links_, base);
@@ -97,15 +95,15 @@ std::vector<Eigen::Isometry3d> TreeKinematics::LinkPoses(const Eigen::VectorXd& 
 
 KinematicChain::KinematicChain(const RobotModel& model, const std::string& base_link, const std::string& tool_link)
     : base_(base_link), tool_(tool_link) {
-  Require(model.FindLink(base_link) != nullptr, "chain: base link '" + base_link + "' does not exist");
-  Require(model.FindLink(tool_link) != nullptr, "chain: tool link '" + tool_link + "' does not exist");
+  PUSHGRASP_REQUIRE(model.FindLink(base_link) != nullptr, "chain: base link '" + base_link + "' does not exist");
+  PUSHGRASP_REQUIRE(model.FindLink(tool_link) != nullptr, "chain: tool link '" + tool_link + "' does not exist");
   // Walk up from the tool to the base.
   std::vector<const Joint*> path;
   std::string link = tool_link;
   while (link != base_link) {
     const Joint* parent = model.ParentJoint(link);
-    Require(parent != nullptr, "chain: tool link '" + tool_link + "' is not below base link '" + base_link + "'");
-    Require(path.size() <= model.joints.size(), "chain: the joints form a cycle");
+    PUSHGRASP_REQUIRE(parent != nullptr, "chain: tool link '" + tool_link + "' is not below base link '" + base_link + "'");
+    PUSHGRASP_REQUIRE(path.size() <= model.joints.size(), "chain: the joints form a cycle");
     path.push_back(parent);
     link = parent->parent;
   }
@@ -125,7 +123,7 @@ KinematicChain::KinematicChain(const RobotModel& model, const std::string& base_
     Step step{*j, -1, 1, 0};
     if (j->IsMoving()) {
       const std::string& driver = j->mimic ? j->mimic->joint : j->name;
-      Require(variable_of.count(driver) == 1,
+      PUSHGRASP_REQUIRE(variable_of.count(driver) == 1,
               "chain: joint '" + j->name + "' mimics '" + driver + "', which is not on the chain from '" + base_link +
                   "' to '" + tool_link + "'");
       step.variable = variable_of.at(driver);
@@ -147,7 +145,7 @@ bool KinematicChain::WithinLimits(const Eigen::VectorXd& q) const {
 }
 
 Eigen::Isometry3d KinematicChain::ToolPose(const Eigen::VectorXd& q) const {
-  Require(q.size() == Dof(), "chain: expected " + std::to_string(Dof()) + " joint values, got " + std::to_string(q.size()));
+  PUSHGRASP_REQUIRE(q.size() == Dof(), "chain: expected " + std::to_string(Dof()) + " joint values, got " + std::to_string(q.size()));
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
   for (const Step& s : steps_) {
     pose = pose * s.joint.origin * JointMotion(s.joint, s.variable < 0 ? 0.0 : s.multiplier * q[s.variable] + s.offset);
@@ -156,7 +154,7 @@ Eigen::Isometry3d KinematicChain::ToolPose(const Eigen::VectorXd& q) const {
 }
 
 Matrix6Xd KinematicChain::Jacobian(const Eigen::VectorXd& q) const {
-  Require(q.size() == Dof(), "chain: expected " + std::to_string(Dof()) + " joint values, got " + std::to_string(q.size()));
+  PUSHGRASP_REQUIRE(q.size() == Dof(), "chain: expected " + std::to_string(Dof()) + " joint values, got " + std::to_string(q.size()));
   // Joint frames and axes in the base frame, then each joint's contribution at the tool origin.
   std::vector<std::pair<Vec3, Vec3>> axes;  // (point on axis, unit axis)
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();

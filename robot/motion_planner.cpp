@@ -17,16 +17,14 @@
 #include <random>
 #include <stdexcept>
 
+#include "geometry/errors/contract.hpp"
+
 namespace pushgrasp::robot {
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
 namespace {
-
-void Require(bool ok, const std::string& message) {
-  if (!ok) throw std::invalid_argument(message);
-}
 
 /// OMPL's global generator is seeded once, before the first planner exists; our own sampler
 /// and neighbour search make each plan independent of it anyway.
@@ -90,10 +88,10 @@ std::vector<Eigen::VectorXd> Shortcut(const std::vector<Eigen::VectorXd>& path, 
 }  // namespace
 
 void GoToOptions::Validate() const {
-  Require(std::isfinite(time_limit) && time_limit > 0, "goto: time_limit must be > 0");
-  Require(std::isfinite(resolution) && resolution > 0, "goto: resolution must be > 0");
-  Require(std::isfinite(range) && range >= 0, "goto: range must be >= 0");
-  Require(std::isfinite(start_escape_radius) && start_escape_radius >= 0, "goto: start_escape_radius must be >= 0");
+  PUSHGRASP_REQUIRE(std::isfinite(time_limit) && time_limit > 0, "goto: time_limit must be > 0");
+  PUSHGRASP_REQUIRE(std::isfinite(resolution) && resolution > 0, "goto: resolution must be > 0");
+  PUSHGRASP_REQUIRE(std::isfinite(range) && range >= 0, "goto: range must be >= 0");
+  PUSHGRASP_REQUIRE(std::isfinite(start_escape_radius) && start_escape_radius >= 0, "goto: start_escape_radius must be >= 0");
 }
 
 std::string ToString(GoToResult::Status status) {
@@ -121,15 +119,15 @@ bool MotionIsValid(const Eigen::VectorXd& a, const Eigen::VectorXd& b, const Sta
 GoToResult PlanGoTo(const GoToRequest& request, const GoToOptions& options) {
   options.Validate();
   const auto dof = request.start.size();
-  Require(dof > 0 && request.goal.size() == dof && request.lower.size() == dof && request.upper.size() == dof,
+  PUSHGRASP_REQUIRE(dof > 0 && request.goal.size() == dof && request.lower.size() == dof && request.upper.size() == dof,
           "goto: start, goal and limits must have the same size");
-  Require(request.lower.allFinite() && request.upper.allFinite() && (request.lower.array() < request.upper.array()).all(),
+  PUSHGRASP_REQUIRE(request.lower.allFinite() && request.upper.allFinite() && (request.lower.array() < request.upper.array()).all(),
           "goto: limits must be finite with lower < upper");
   for (const Eigen::VectorXd* q : {&request.start, &request.goal}) {
-    Require((q->array() >= request.lower.array()).all() && (q->array() <= request.upper.array()).all(),
+    PUSHGRASP_REQUIRE((q->array() >= request.lower.array()).all() && (q->array() <= request.upper.array()).all(),
             std::string("goto: the ") + (q == &request.start ? "start" : "goal") + " is outside the joint limits");
   }
-  Require(static_cast<bool>(request.valid), "goto: a validity function is needed");
+  PUSHGRASP_REQUIRE(static_cast<bool>(request.valid), "goto: a validity function is needed");
   const auto t0 = std::chrono::steady_clock::now();
   GoToResult result;
   auto finish = [&](GoToResult::Status status, std::string message) {
@@ -226,8 +224,8 @@ Eigen::VectorXd LeverArms(const RobotModel& model, const KinematicChain& chain) 
 }
 
 double CheckResolution(const Eigen::VectorXd& lever_arms, double max_motion) {
-  Require(std::isfinite(max_motion) && max_motion > 0, "check resolution: max_motion must be > 0");
-  Require(lever_arms.allFinite() && lever_arms.norm() > 0, "check resolution: lever arms must be finite, not all 0");
+  PUSHGRASP_REQUIRE(std::isfinite(max_motion) && max_motion > 0, "check resolution: max_motion must be > 0");
+  PUSHGRASP_REQUIRE(lever_arms.allFinite() && lever_arms.norm() > 0, "check resolution: lever arms must be finite, not all 0");
   return max_motion / lever_arms.norm();
 }
 

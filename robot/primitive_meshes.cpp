@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "geometry/errors/contract.hpp"
+
 namespace pushgrasp::robot {
 
 using geometry::TriangleMesh;
@@ -13,9 +15,8 @@ using geometry::Vec3;
 namespace {
 
 void RequireSize(double value, const char* what) {
-  if (!(std::isfinite(value) && value > 0)) {
-    throw std::invalid_argument(std::string(what) + " must be finite and > 0, got " + std::to_string(value));
-  }
+  PUSHGRASP_REQUIRE(std::isfinite(value) && value > 0,
+                    std::string(what) + " must be finite and > 0, got " + std::to_string(value));
 }
 
 }  // namespace

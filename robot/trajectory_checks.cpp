@@ -4,13 +4,11 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "geometry/errors/contract.hpp"
+
 namespace pushgrasp::robot {
 
 namespace {
-
-void Require(bool ok, const std::string& message) {
-  if (!ok) throw std::invalid_argument(message);
-}
 
 /// The minimum width of a convex polygon (counter-clockwise ring): the least over its edges of
 /// the farthest vertex from the edge's line.
@@ -58,10 +56,10 @@ void AddSlabPoints(const geometry::TriangleMesh& mesh, const Eigen::Isometry3d& 
 
 std::vector<Eigen::VectorXd> DenseConfigurations(const Arm& arm, const std::vector<Eigen::VectorXd>& waypoints,
                                                  double max_motion) {
-  Require(std::isfinite(max_motion) && max_motion > 0, "trajectory: max_motion must be > 0");
+  PUSHGRASP_REQUIRE(std::isfinite(max_motion) && max_motion > 0, "trajectory: max_motion must be > 0");
   std::vector<Eigen::VectorXd> dense;
   for (std::size_t k = 0; k < waypoints.size(); ++k) {
-    Require(waypoints[k].size() == arm.Dof(), "trajectory: waypoint " + std::to_string(k) + " has " +
+    PUSHGRASP_REQUIRE(waypoints[k].size() == arm.Dof(), "trajectory: waypoint " + std::to_string(k) + " has " +
                                                   std::to_string(waypoints[k].size()) + " values, the arm " +
                                                   std::to_string(arm.Dof()) + " joints");
     if (k == 0) {
@@ -113,9 +111,9 @@ double CheckInterval(const Arm& arm, double max_motion) {
 
 std::vector<VolumeSlab> SweptVolumeOuter(const Arm& arm, const std::vector<Eigen::VectorXd>& waypoints,
                                          double max_motion, const std::vector<double>& band_edges) {
-  Require(band_edges.size() >= 2, "swept volume: need at least two band edges");
+  PUSHGRASP_REQUIRE(band_edges.size() >= 2, "swept volume: need at least two band edges");
   for (std::size_t k = 1; k < band_edges.size(); ++k) {
-    Require(std::isfinite(band_edges[k - 1]) && band_edges[k] > band_edges[k - 1],
+    PUSHGRASP_REQUIRE(std::isfinite(band_edges[k - 1]) && band_edges[k] > band_edges[k - 1],
             "swept volume: band edges must be finite and increasing");
   }
   const std::vector<Eigen::VectorXd> dense = DenseConfigurations(arm, waypoints, max_motion);

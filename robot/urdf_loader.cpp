@@ -41,13 +41,13 @@ class Problems {
     warnings_.push_back(located.append(": warning: ").append(message));
   }
   void ThrowIfAny() const {
-    if (!errors_.empty()) throw geometry::InputError(errors_);
+    if (!errors_.empty()) throw InputError(errors_);
   }
   const std::vector<std::string>& warnings() const { return warnings_; }
 
  private:
   std::string file_;
-  std::vector<geometry::Diagnostic> errors_;
+  std::vector<Diagnostic> errors_;
   std::vector<std::string> warnings_;
 };
 
@@ -178,7 +178,7 @@ LoadedRobot LoadUrdf(const fs::path& urdf, const PackagePaths& packages) {
   const std::string file = urdf.string();
   Problems problems(file);
   std::ifstream in(urdf);
-  if (!in) throw geometry::InputError({{file, 0, 0, "cannot read the URDF file"}});
+  if (!in) throw InputError({{file, 0, 0, "cannot read the URDF file"}});
   std::stringstream buffer;
   buffer << in.rdbuf();
   const std::string text = buffer.str();

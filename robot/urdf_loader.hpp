@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "geometry/diagnostics.hpp"
+#include "geometry/errors/diagnostics.hpp"
 #include "robot/package_paths.hpp"
 #include "robot/robot_model.hpp"
 
@@ -27,7 +27,7 @@ struct LoadedRobot {
 };
 
 /// Loads `urdf`; mesh paths resolve through `packages` (package://) or relative to the URDF's
-/// folder. Throws geometry::InputError with every problem found (`file:line: error: ...`; the
+/// folder. Throws InputError with every problem found (`file:line: error: ...`; the
 /// line is 0 where none is known). Not thread-safe: urdfdom reports through console_bridge's
 /// global output handler, which is redirected into the error while it parses.
 LoadedRobot LoadUrdf(const std::filesystem::path& urdf, const PackagePaths& packages = {});

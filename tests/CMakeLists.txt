@@ -28,9 +28,17 @@ pushgrasp_test(geometry_property_tests
   SOURCES property/geometry/polygon_set_properties.cpp
   LIBS pushgrasp::geometry rapidcheck rapidcheck_gtest)
 
+# The pushing mechanics link without the region algebra (plan validation will too).
+pushgrasp_test(mechanics_unit_tests
+  SOURCES unit/mechanics/pushing_model_test.cpp unit/mechanics/push_simulator_test.cpp
+  LIBS pushgrasp::mechanics)
+
+pushgrasp_test(mechanics_property_tests
+  SOURCES property/mechanics/pushing_model_properties.cpp
+  LIBS pushgrasp::mechanics rapidcheck rapidcheck_gtest)
+
 pushgrasp_test(regions_unit_tests
-  SOURCES unit/regions/soundness_test.cpp unit/regions/sliced_region_test.cpp unit/regions/pushing_model_test.cpp
-          unit/regions/push_simulator_test.cpp
+  SOURCES unit/regions/soundness_test.cpp unit/regions/sliced_region_test.cpp
           unit/regions/disk_capture_test.cpp unit/regions/capture_region_test.cpp
   LIBS pushgrasp::regions)
 
@@ -49,7 +57,7 @@ pushgrasp_test(capture_soundness_tests
   ${PUSHGRASP_SOUNDNESS_FILTER})
 
 pushgrasp_test(regions_property_tests
-  SOURCES property/regions/sliced_region_properties.cpp property/regions/pushing_model_properties.cpp
+  SOURCES property/regions/sliced_region_properties.cpp
   LIBS pushgrasp::regions rapidcheck rapidcheck_gtest)
 
 # The robot: URDF and mesh loading, kinematics, Embree penetration queries against the oracle.
@@ -69,10 +77,10 @@ target_compile_definitions(robot_property_tests PRIVATE PUSHGRASP_SOURCE_DATA_DI
 # Scene and hand file loading, region reports and the pushgrasp command line. Bad-input fixtures
 # live in tests/data; the data dir is also compiled in for runs outside ctest.
 pushgrasp_test(planner_unit_tests
-  SOURCES unit/planner/scene_test.cpp unit/planner/hand_file_test.cpp unit/planner/region_report_test.cpp
-          unit/planner/simulation_file_test.cpp unit/planner/robot_file_test.cpp unit/planner/collision_scene_test.cpp unit/apps/cli_test.cpp unit/apps/simulate_command_test.cpp
+  SOURCES unit/planner/io/scene_file_test.cpp unit/planner/io/hand_file_test.cpp unit/planner/region_report_test.cpp
+          unit/planner/io/simulation_file_test.cpp unit/planner/io/robot_file_test.cpp unit/planner/collision_scene_test.cpp unit/apps/cli_test.cpp unit/apps/simulate_command_test.cpp
           unit/apps/capture_command_test.cpp unit/apps/robot_command_test.cpp
-  LIBS pushgrasp::planner pushgrasp_cli nlohmann_json::nlohmann_json)
+  LIBS pushgrasp::planner pushgrasp::planner_io pushgrasp_cli nlohmann_json::nlohmann_json)
 target_compile_definitions(planner_unit_tests PRIVATE
   PUSHGRASP_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
   PUSHGRASP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"

@@ -10,10 +10,11 @@
 
 #include "apps/pushgrasp/cli.hpp"
 #include "apps/pushgrasp/drawing.hpp"
-#include "planner/hand_file.hpp"
+#include "geometry/errors/contract.hpp"
+#include "planner/io/hand_file.hpp"
 #include "regions/box_capture.hpp"
 #include "regions/capture_region.hpp"
-#include "regions/push_simulator.hpp"
+#include "regions/mechanics/push_simulator.hpp"
 #include "regions/sweep_capture.hpp"
 
 namespace pushgrasp::apps {
@@ -22,7 +23,7 @@ namespace {
 
 using geometry::SvgStyle;
 using geometry::Vec2;
-using regions::ObjectShape;
+using mechanics::ObjectShape;
 
 constexpr double kPictureWidthPx = 900.0;
 constexpr double kPictureMargin = 0.05;
@@ -34,8 +35,8 @@ constexpr double kStartInside = 1e-3;
 struct CaptureSetup {
   bool sweep = false;
   ObjectShape shape;
-  regions::HandGeometry hand;
-  regions::PushParameterRanges ranges;
+  mechanics::HandGeometry hand;
+  mechanics::PushParameterRanges ranges;
   regions::CaptureOptions options;
 };
 
@@ -76,7 +77,7 @@ CaptureSetup Setup(const CaptureArguments& args) {
                      cylinder ? ObjectShape::Cylinder(args.cylinder_radius, args.height)
                               : ObjectShape::Box(args.box_size[0], args.box_size[1], args.height),
                      planner::LoadHand(args.hand), {}, {}};
-  setup.ranges = regions::PushParameterRanges::Defaults(setup.shape);
+  setup.ranges = mechanics::PushParameterRanges::Defaults(setup.shape);
   setup.ranges.mu_lo = args.mu[0];
   setup.ranges.mu_hi = args.mu[1];
   if (!args.c.empty()) {
@@ -97,19 +98,19 @@ const regions::Slice* DrawnSlice(const regions::SlicedRegion& region, double the
 }
 
 struct Trajectory {
-  regions::SimulatedPose start;
-  regions::SimulationResult result;
+  mechanics::SimulatedPose start;
+  mechanics::SimulationResult result;
 };
 
-regions::PusherProfile Pusher(const CaptureSetup& setup, double aperture) {
+mechanics::PusherProfile Pusher(const CaptureSetup& setup, double aperture) {
   return setup.sweep ? setup.hand.SweepProfile(aperture) : setup.hand.PushGraspProfile(aperture);
 }
 
 /// Whether a drawn trajectory did what the action promises: captured in the hand, or (a sweep)
 /// touched and still being pushed at the end.
-bool Succeeded(const CaptureSetup& setup, const regions::SimulationResult& r) {
-  return setup.sweep ? r.outcome == regions::PushOutcome::kMaxTravel && std::isfinite(r.first_contact_travel)
-                     : r.outcome == regions::PushOutcome::kCaptured;
+bool Succeeded(const CaptureSetup& setup, const mechanics::SimulationResult& r) {
+  return setup.sweep ? r.outcome == mechanics::PushOutcome::kMaxTravel && std::isfinite(r.first_contact_travel)
+                     : r.outcome == mechanics::PushOutcome::kCaptured;
 }
 
 /// A few starts spread across the drawn slice just inside its top (sweeps: its bottom),
@@ -118,7 +119,7 @@ std::vector<Trajectory> SimulateTrajectories(const CaptureSetup& setup, const Ca
                                              const regions::Slice& slice) {
   std::vector<Trajectory> trajectories;
   const geometry::Box2d box = slice.xy.Bounds();
-  const regions::PusherProfile profile = Pusher(setup, args.aperture);
+  const mechanics::PusherProfile profile = Pusher(setup, args.aperture);
   for (int k = 0; k < args.trajectories; ++k) {
     const double x = box.min.x() + box.Size().x() * (k + 0.5) / args.trajectories;
     const geometry::PolygonSet column =
@@ -127,10 +128,10 @@ std::vector<Trajectory> SimulateTrajectories(const CaptureSetup& setup, const Ca
     const double theta = (slice.theta.lo + slice.theta.hi) / 2;
     const double lo = column.Bounds().min.y(), hi = column.Bounds().max.y();
     const double y = setup.sweep ? std::min(hi, lo + kStartInside) : std::max(lo, hi - kStartInside);
-    const regions::SimulatedPose start{0, x, y, setup.shape.IsRotationallySymmetric() ? 0.0 : theta};
-    regions::SimulationOptions options;
+    const mechanics::SimulatedPose start{0, x, y, setup.shape.IsRotationallySymmetric() ? 0.0 : theta};
+    mechanics::SimulationOptions options;
     options.max_travel = args.distance + 0.02;
-    trajectories.push_back({start, regions::SimulatePush(setup.shape, start, profile,
+    trajectories.push_back({start, mechanics::SimulatePush(setup.shape, start, profile,
                                                          {setup.ranges.mu_hi, setup.ranges.c_hi}, options)});
   }
   return trajectories;
@@ -149,7 +150,7 @@ Json CaptureJson(const CaptureArguments& args, const CaptureSetup& setup, const 
   Json drawn = Json::array();
   for (const Trajectory& t : trajectories) {
     drawn.push_back({{"start", {t.start.x, t.start.y, t.start.theta}},
-                     {"outcome", regions::ToString(t.result.outcome)},
+                     {"outcome", mechanics::ToString(t.result.outcome)},
                      {"succeeded", Succeeded(setup, t.result)},
                      {"capture_travel", std::isfinite(t.result.capture_travel) ? Json(t.result.capture_travel) : Json(nullptr)}});
   }
@@ -186,15 +187,15 @@ geometry::SvgDocument DrawCapture(const CaptureArguments& args, const CaptureSet
   const SvgStyle start = Style("none", 1.0, "#1f77b4", 1.0, "4 3");
   const SvgStyle end = Style("#1f77b4", 0.15, "#0d3d66", 1.2);
   const SvgStyle arrow = Style("none", 1.0, "#555555", 1.4, "6 4");
-  const regions::PusherProfile profile = Pusher(setup, args.aperture);
+  const mechanics::PusherProfile profile = Pusher(setup, args.aperture);
   DrawProfile(profile, [](const Vec2& p) { return p; }, hand, svg);
   if (slice) svg.AddPolygons(slice->xy.ToDoubles(), region);
   for (const Trajectory& t : trajectories) {
     geometry::Ring2d centres;
-    for (const regions::SimulatedPose& p : t.result.trajectory) centres.emplace_back(p.x, p.y);
+    for (const mechanics::SimulatedPose& p : t.result.trajectory) centres.emplace_back(p.x, p.y);
     svg.AddPolyline(centres, path, false);
     DrawObject(setup.shape, t.start.x, t.start.y, t.start.theta, start, svg);
-    const regions::SimulatedPose& f = t.result.final_pose;
+    const mechanics::SimulatedPose& f = t.result.final_pose;
     DrawObject(setup.shape, f.x, f.y, f.theta, end, svg);
   }
   // The push direction, below the palm: a dashed shaft and a head.
@@ -269,6 +270,8 @@ int RunCapture(const CaptureArguments& args, std::ostream& out) {
     } else {
       push_grasp.emplace(setup->shape, setup->hand, args.aperture, setup->ranges, setup->options);
     }
+  } catch (const ContractViolation& e) {
+    throw UsageError(e.message());  // the argument's problem, without our source location
   } catch (const std::invalid_argument& e) {
     throw UsageError(e.what());
   }

@@ -12,7 +12,7 @@
 #include "apps/pushgrasp/regions_command.hpp"
 #include "apps/pushgrasp/robot_command.hpp"
 #include "apps/pushgrasp/simulate_command.hpp"
-#include "geometry/diagnostics.hpp"
+#include "geometry/errors/diagnostics.hpp"
 
 namespace pushgrasp::apps {
 
@@ -30,7 +30,7 @@ constexpr AddCommand kCommands[] = {
 
 /// Prints a command-line or output problem the way file diagnostics are printed.
 void PrintError(const std::string& message, std::ostream& err) {
-  err << geometry::Diagnostic{"pushgrasp", 0, 0, message}.ToString() << "\n";
+  err << pushgrasp::Diagnostic{"pushgrasp", 0, 0, message}.ToString() << "\n";
 }
 
 }  // namespace
@@ -64,8 +64,8 @@ int RunPushgrasp(const std::vector<std::string>& args, std::ostream& out, std::o
       if (command.subcommand->parsed()) return command.run(out, err);
     }
     throw std::logic_error("no subcommand was parsed");
-  } catch (const geometry::InputError& e) {
-    for (const geometry::Diagnostic& d : e.diagnostics()) err << d.ToString() << "\n";
+  } catch (const pushgrasp::InputError& e) {
+    for (const pushgrasp::Diagnostic& d : e.diagnostics()) err << d.ToString() << "\n";
     return kExitBadInput;
   } catch (const UsageError& e) {
     PrintError(e.what(), err);

@@ -37,11 +37,11 @@ Ring2d CapsuleRing(const Vec2& a, const Vec2& b, double r) {
   return ring;
 }
 
-void DrawProfile(const regions::PusherProfile& profile, const std::function<Vec2(const Vec2&)>& to_world,
+void DrawProfile(const mechanics::PusherProfile& profile, const std::function<Vec2(const Vec2&)>& to_world,
                  const SvgStyle& style, geometry::SvgDocument& svg) {
   SvgStyle line = style;
   line.stroke_width_px = 3.0 * style.stroke_width_px;
-  for (const regions::RoundedSegment& part : profile.parts) {
+  for (const mechanics::RoundedSegment& part : profile.parts) {
     const Vec2 a = to_world(part.a), b = to_world(part.b);
     if (part.radius == 0) {
       svg.AddPolyline({a, b}, line, false);
@@ -53,10 +53,10 @@ void DrawProfile(const regions::PusherProfile& profile, const std::function<Vec2
   }
 }
 
-void DrawObject(const regions::ObjectShape& shape, double x, double y, double theta, const SvgStyle& style,
+void DrawObject(const mechanics::ObjectShape& shape, double x, double y, double theta, const SvgStyle& style,
                 geometry::SvgDocument& svg) {
   const geometry::Pose2WO X_WO{x, y, theta};
-  if (shape.kind() == regions::ObjectShape::Kind::kCylinder) {
+  if (shape.kind() == mechanics::ObjectShape::Kind::kCylinder) {
     svg.AddCircle(X_WO.Translation(), shape.radius(), style);
     SvgStyle tick = style;
     tick.fill = "none";

@@ -7,8 +7,8 @@
 
 #include "geometry/planar.hpp"
 #include "geometry/svg.hpp"
-#include "regions/hand_profile.hpp"
-#include "regions/object_shape.hpp"
+#include "regions/mechanics/hand_profile.hpp"
+#include "regions/mechanics/object_shape.hpp"
 
 namespace pushgrasp::apps {
 
@@ -20,13 +20,13 @@ geometry::Ring2d CapsuleRing(const geometry::Vec2& a, const geometry::Vec2& b, d
 
 /// The parts of a pusher, each point mapped by `to_world`; zero-radius parts (the palm) are
 /// thick lines, disks circles, capsules outlines.
-void DrawProfile(const regions::PusherProfile& profile,
+void DrawProfile(const mechanics::PusherProfile& profile,
                  const std::function<geometry::Vec2(const geometry::Vec2&)>& to_world,
                  const geometry::SvgStyle& style, geometry::SvgDocument& svg);
 
 /// The object's footprint at (x, y, theta); a cylinder gets a radius line along its x axis so
 /// that its rotation shows.
-void DrawObject(const regions::ObjectShape& shape, double x, double y, double theta,
+void DrawObject(const mechanics::ObjectShape& shape, double x, double y, double theta,
                 const geometry::SvgStyle& style, geometry::SvgDocument& svg);
 
 /// Extends the drawing upwards so that `legend_rows` legend rows (top-left corner) do not

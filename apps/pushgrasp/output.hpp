@@ -27,7 +27,7 @@ using Json = nlohmann::ordered_json;
 
 /// A subcommand registered on the app: `subcommand` is the CLI11 subcommand (owned by the app),
 /// `run` runs it once the app has parsed (its arguments live in the closure). `run` returns
-/// kExitOk, or throws: geometry::InputError (bad input file, exit 2), UsageError (bad
+/// kExitOk, or throws: pushgrasp::InputError (bad input file, exit 2), UsageError (bad
 /// arguments, exit 2), OutputError (exit 1); anything else is an internal error (exit 1).
 struct Command {
   CLI::App* subcommand = nullptr;

@@ -10,7 +10,7 @@
 #include "apps/pushgrasp/cli.hpp"
 #include "geometry/svg.hpp"
 #include "planner/region_report.hpp"
-#include "planner/scene.hpp"
+#include "planner/io/scene_file.hpp"
 
 namespace pushgrasp::apps {
 

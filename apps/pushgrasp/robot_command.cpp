@@ -12,8 +12,8 @@
 #include "geometry/polygon_set.hpp"
 #include "geometry/svg.hpp"
 #include "planner/collision_scene.hpp"
-#include "planner/robot_file.hpp"
-#include "planner/scene.hpp"
+#include "planner/io/robot_file.hpp"
+#include "planner/io/scene_file.hpp"
 
 namespace pushgrasp::apps {
 

@@ -1,6 +1,6 @@
 #pragma once
 /// `pushgrasp robot [ROBOT.yaml] [--scene SCENE.yaml] [--q Q1 ... QN] [--base X Y YAW] [--json
-/// PATH] [--svg PATH]`: loads a robot description (planner/robot_file.hpp), prints its arm chain
+/// PATH] [--svg PATH]`: loads a robot description (planner/io/robot_file.hpp), prints its arm chain
 /// with joint limits and the tool pose at a configuration (forward kinematics), and writes the
 /// link poses as JSON and the arm's top-down footprint (each link's collision mesh projected on
 /// the floor) as SVG. With a scene, the robot and its base come from the scene's `robot`

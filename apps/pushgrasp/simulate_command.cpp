@@ -19,9 +19,9 @@ using geometry::Ring2d;
 using geometry::SvgStyle;
 using geometry::Vec2;
 using planner::Simulation;
-using regions::ObjectShape;
-using regions::PushOutcome;
-using regions::SimulatedPose;
+using mechanics::ObjectShape;
+using mechanics::PushOutcome;
+using mechanics::SimulatedPose;
 
 /// Push travel between the faint object outlines of the picture.
 constexpr double kOutlineEvery = 0.01;
@@ -56,16 +56,16 @@ std::string PhysicsDescription(const Simulation& simulation) {
 
 /// "captured at travel 0.0934 m", "escaped", ...
 std::string OutcomeDescription(const SimulatedPush& push) {
-  const regions::SimulationResult& r = push.result;
+  const mechanics::SimulationResult& r = push.result;
   if (r.outcome == PushOutcome::kCaptured) return "captured at travel " + Fixed(r.capture_travel, 3) + " m";
   if (r.outcome == PushOutcome::kJammed) return "jammed at travel " + Fixed(r.final_pose.travel, 3) + " m";
   if (r.outcome == PushOutcome::kEscaped && !std::isfinite(r.first_contact_travel)) return "escaped (never touched)";
-  return regions::ToString(r.outcome);
+  return mechanics::ToString(r.outcome);
 }
 
 void PrintSummary(const Simulation& simulation, const SimulatedPush& push, std::ostream& out) {
   const geometry::Pose2WO& X_WO = simulation.X_WO;
-  const regions::SimulationResult& r = push.result;
+  const mechanics::SimulationResult& r = push.result;
   out << "simulation " << simulation.file << "\n"
       << "  object: " << simulation.shape.Describe() << " at (" << Fixed(X_WO.x, 4) << ", " << Fixed(X_WO.y, 4)
       << ", " << Fixed(X_WO.theta, 3) << " rad)\n"
@@ -73,7 +73,7 @@ void PrintSummary(const Simulation& simulation, const SimulatedPush& push, std::
       << Fixed(simulation.start.y(), 4) << ") along (" << Fixed(simulation.direction.x(), 3) << ", "
       << Fixed(simulation.direction.y(), 3) << ") for " << Fixed(simulation.distance, 4) << " m\n"
       << "  physics: " << PhysicsDescription(simulation) << "\n"
-      << "outcome: " << regions::ToString(r.outcome) << "\n"
+      << "outcome: " << mechanics::ToString(r.outcome) << "\n"
       << "  first contact: "
       << (std::isfinite(r.first_contact_travel) ? "travel " + Fixed(r.first_contact_travel, 4) + " m" : "none") << "\n"
       << "  capture: " << (std::isfinite(r.capture_travel) ? "travel " + Fixed(r.capture_travel, 4) + " m" : "none")
@@ -97,7 +97,7 @@ void DrawPusher(const Simulation& simulation, double travel, const SvgStyle& sty
 SimulatedPush RunSimulation(const Simulation& simulation) {
   const planner::Pose2PO X_PO = simulation.X_PO();
   SimulatedPush push;
-  push.result = regions::SimulatePush(simulation.shape, {0.0, X_PO.x, X_PO.y, X_PO.theta}, simulation.pusher,
+  push.result = mechanics::SimulatePush(simulation.shape, {0.0, X_PO.x, X_PO.y, X_PO.theta}, simulation.pusher,
                                       simulation.Parameters(), simulation.options);
   for (const SimulatedPose& pose : push.result.trajectory) push.world_trajectory.push_back(ToWorld(simulation, pose));
   push.world_final = ToWorld(simulation, push.result.final_pose);
@@ -112,7 +112,7 @@ Json SimulationJson(const Simulation& simulation, const SimulatedPush& push) {
   if (simulation.pusher_kind == Simulation::PusherKind::kCircle) {
     pusher = {{"type", "circle"}, {"radius", simulation.pusher_radius}};
   } else {
-    const regions::HandGeometry& hand = *simulation.hand;
+    const mechanics::HandGeometry& hand = *simulation.hand;
     pusher = {{"type", "hand"},
               {"hand_file", simulation.hand_file},
               {"hand",
@@ -123,7 +123,7 @@ Json SimulationJson(const Simulation& simulation, const SimulatedPush& push) {
               {"aperture", simulation.aperture}};
   }
   const planner::Pose2WP X_WP = simulation.X_WP();
-  const regions::SimulationResult& r = push.result;
+  const mechanics::SimulationResult& r = push.result;
   const SimulatedPose& final_P = r.final_pose;
   Json trajectory = Json::array();
   for (const SimulatedPose& p : push.world_trajectory) trajectory.push_back({p.travel, p.x, p.y, p.theta});
@@ -147,7 +147,7 @@ Json SimulationJson(const Simulation& simulation, const SimulatedPush& push) {
         {"cof_offset", {simulation.cof_offset.x(), simulation.cof_offset.y()}}}},
       {"options", {{"step", simulation.options.step}, {"contact_tolerance", simulation.options.contact_tolerance}}},
       {"pusher_frame", PoseJson(X_WP.x, X_WP.y, X_WP.theta)},
-      {"outcome", regions::ToString(r.outcome)},
+      {"outcome", mechanics::ToString(r.outcome)},
       {"first_contact_travel", TravelOrNull(r.first_contact_travel)},
       {"capture_travel", TravelOrNull(r.capture_travel)},
       {"steps", r.steps},
@@ -215,7 +215,7 @@ geometry::SvgDocument DrawSimulation(const Simulation& simulation, const Simulat
   legend("pusher path (" + Fixed(simulation.distance, 3) + " m)", path);
   legend("object at the start", object_start);
   legend("object every " + Fixed(kOutlineEvery * 100, 0) + " cm of travel", faint);
-  legend("object final (" + regions::ToString(push.result.outcome) + ")", object_final);
+  legend("object final (" + mechanics::ToString(push.result.outcome) + ")", object_final);
   legend("centre's path", centre);
   if (touched) legend("centre at " + first_contact, contact);
 

@@ -1,6 +1,6 @@
 #pragma once
 /// `pushgrasp simulate SIM.yaml [--json PATH] [--svg PATH]`: one straight push of one object by
-/// one pusher (regions::SimulatePush), described by a simulation file (planner/simulation_file.hpp);
+/// one pusher (mechanics::SimulatePush), described by a simulation file (planner/io/simulation_file.hpp);
 /// a summary on stdout, the trajectory and final pose as JSON, and a top-down SVG of the motion.
 
 #include <ostream>
@@ -9,8 +9,8 @@
 
 #include "apps/pushgrasp/output.hpp"
 #include "geometry/svg.hpp"
-#include "planner/simulation_file.hpp"
-#include "regions/push_simulator.hpp"
+#include "planner/io/simulation_file.hpp"
+#include "regions/mechanics/push_simulator.hpp"
 
 namespace pushgrasp::apps {
 
@@ -32,11 +32,11 @@ Command AddSimulateCommand(CLI::App& app);
 
 /// The result of a simulation file's push, with the trajectory in the world frame.
 struct SimulatedPush {
-  regions::SimulationResult result;  ///< as SimulatePush returned it (pusher frame)
+  mechanics::SimulationResult result;  ///< as SimulatePush returned it (pusher frame)
   /// result.trajectory in the world frame: (travel, x, y, theta), theta continuous from the
   /// start pose's (wrapped) yaw.
-  std::vector<regions::SimulatedPose> world_trajectory;
-  regions::SimulatedPose world_final;  ///< result.final_pose in the world frame, theta wrapped
+  std::vector<mechanics::SimulatedPose> world_trajectory;
+  mechanics::SimulatedPose world_final;  ///< result.final_pose in the world frame, theta wrapped
 };
 
 /// Runs SimulatePush for `simulation` in its pusher frame and converts the poses to the world.

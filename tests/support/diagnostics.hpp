@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "geometry/diagnostics.hpp"
+#include "geometry/errors/diagnostics.hpp"
 
 namespace pushgrasp::testing {
 
@@ -24,21 +24,21 @@ inline std::string EditedOnce(const std::string& base, const std::string& from, 
   return text.replace(at, from.size(), to);
 }
 
-/// The diagnostics `parse()` throws as geometry::InputError (empty if it loads).
+/// The diagnostics `parse()` throws as pushgrasp::InputError (empty if it loads).
 template <class Parse>
-std::vector<geometry::Diagnostic> DiagnosticsOf(Parse parse) {
+std::vector<pushgrasp::Diagnostic> DiagnosticsOf(Parse parse) {
   try {
     parse();
-  } catch (const geometry::InputError& e) {
+  } catch (const pushgrasp::InputError& e) {
     return e.diagnostics();
   }
   return {};
 }
 
 /// One diagnostic per line.
-inline std::string Joined(const std::vector<geometry::Diagnostic>& diagnostics) {
+inline std::string Joined(const std::vector<pushgrasp::Diagnostic>& diagnostics) {
   std::string joined;
-  for (const geometry::Diagnostic& d : diagnostics) joined += d.ToString() + "\n";
+  for (const pushgrasp::Diagnostic& d : diagnostics) joined += d.ToString() + "\n";
   return joined;
 }
 

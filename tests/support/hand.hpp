@@ -1,12 +1,12 @@
 #pragma once
 // The hand of data/hands/barrett.yaml, built in code so that region tests need no file.
 
-#include "regions/hand_profile.hpp"
+#include "regions/mechanics/hand_profile.hpp"
 
 namespace pushgrasp::testing {
 
-inline regions::HandGeometry BarrettLikeHand() {
-  regions::HandGeometry hand;
+inline mechanics::HandGeometry BarrettLikeHand() {
+  mechanics::HandGeometry hand;
   hand.name = "test";
   hand.palm_width = 0.28;
   hand.finger_radius = 0.012;

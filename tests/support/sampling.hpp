@@ -5,7 +5,7 @@
 #include <random>
 
 #include "geometry/planar.hpp"
-#include "regions/object_shape.hpp"
+#include "regions/mechanics/object_shape.hpp"
 #include "regions/uncertainty_region.hpp"
 
 namespace pushgrasp::testing {
@@ -29,7 +29,7 @@ inline Eigen::Vector3d InUnitBall(std::mt19937_64& rng, int dim) {
 }
 
 /// A pose (x, y, theta) uniformly distributed in the true uncertainty ellipsoid.
-inline Eigen::Vector3d PoseInEllipsoid(std::mt19937_64& rng, const regions::ObjectShape& shape,
+inline Eigen::Vector3d PoseInEllipsoid(std::mt19937_64& rng, const mechanics::ObjectShape& shape,
                                        const regions::PoseGaussian& e, const regions::UncertaintyOptions& o) {
   const int dof = shape.IsRotationallySymmetric() ? 2 : 3;
   const double k = regions::MahalanobisRadius(o.epsilon, dof) * kShrink;
@@ -39,7 +39,7 @@ inline Eigen::Vector3d PoseInEllipsoid(std::mt19937_64& rng, const regions::Obje
 }
 
 /// A point uniformly distributed in the true footprint (object frame), shrunk by kShrink.
-inline Vec2 PointInFootprint(std::mt19937_64& rng, const regions::ObjectShape& shape) {
+inline Vec2 PointInFootprint(std::mt19937_64& rng, const mechanics::ObjectShape& shape) {
   if (shape.IsRotationallySymmetric()) return InUnitBall(rng, 2).head<2>() * shape.radius() * kShrink;
   return Vec2(Uniform(rng, -0.5, 0.5) * shape.size_x(), Uniform(rng, -0.5, 0.5) * shape.size_y()) * kShrink;
 }

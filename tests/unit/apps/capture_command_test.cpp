@@ -15,7 +15,7 @@
 #include <unistd.h>
 
 #include "apps/pushgrasp/cli.hpp"
-#include "planner/hand_file.hpp"
+#include "planner/io/hand_file.hpp"
 #include "regions/capture_region.hpp"
 #include "regions/sweep_capture.hpp"
 
@@ -70,9 +70,9 @@ TEST_F(CaptureCommandTest, CylinderRegionIsWrittenAsTheLibraryComputesIt) {
   EXPECT_DOUBLE_EQ(json["distance"].get<double>(), 0.12);
   EXPECT_LE(json["tolerance"].get<double>(), 1e-4);
   ASSERT_EQ(json["slices"].size(), 1u);
-  const regions::ObjectShape can = regions::ObjectShape::Cylinder(0.033, 0.12);
+  const mechanics::ObjectShape can = mechanics::ObjectShape::Cylinder(0.033, 0.12);
   const regions::CaptureRegion expected = regions::PushGraspCaptureRegionInner(
-      can, planner::LoadHand(Hand()), 0.16, 0.12, regions::PushParameterRanges::Defaults(can));
+      can, planner::LoadHand(Hand()), 0.16, 0.12, mechanics::PushParameterRanges::Defaults(can));
   EXPECT_NEAR(json["slices"][0]["area"].get<double>(), expected.region.slices()[0].xy.Area(), 1e-12);
   EXPECT_EQ(json["slices"][0]["polygons"][0]["outer"].size(), expected.region.slices()[0].xy.NumVertices());
   ASSERT_EQ(json["trajectories"].size(), 5u);
@@ -88,8 +88,8 @@ TEST_F(CaptureCommandTest, CylinderSweepRegionIsWrittenInTheSweepFrame) {
   const nlohmann::json json = nlohmann::json::parse(in);
   EXPECT_EQ(json["action"], "sweep");
   EXPECT_NE(json["frame"].get<std::string>().find("sweep"), std::string::npos);
-  const regions::ObjectShape can = regions::ObjectShape::Cylinder(0.033, 0.12);
-  const regions::SweepCapture expected(can, planner::LoadHand(Hand()), 0.16, regions::PushParameterRanges::Defaults(can));
+  const mechanics::ObjectShape can = mechanics::ObjectShape::Cylinder(0.033, 0.12);
+  const regions::SweepCapture expected(can, planner::LoadHand(Hand()), 0.16, mechanics::PushParameterRanges::Defaults(can));
   ASSERT_EQ(json["slices"].size(), 1u);
   EXPECT_NEAR(json["slices"][0]["area"].get<double>(), expected.Region(0.12).region.slices()[0].xy.Area(), 1e-12);
   ASSERT_EQ(json["trajectories"].size(), 5u);

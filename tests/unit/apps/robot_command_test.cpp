@@ -15,7 +15,7 @@
 #include <unistd.h>
 
 #include "apps/pushgrasp/cli.hpp"
-#include "planner/robot_file.hpp"
+#include "planner/io/robot_file.hpp"
 
 namespace pushgrasp::apps {
 namespace {

@@ -21,7 +21,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using planner::Simulation;
-using regions::SimulatedPose;
+using mechanics::SimulatedPose;
 
 fs::path DataDir() {
   const char* env = std::getenv("PUSHGRASP_DATA_DIR");
@@ -238,7 +238,7 @@ TEST(RunSimulation, AnUntouchedObjectStaysWhereItIs) {
       "motion: {start: [0.2, 0.0], direction: [0, 1], distance: 0.5}\n"
       "physics: {mu: 0.5, pressure: rim}\n");
   const SimulatedPush push = RunSimulation(s);
-  EXPECT_EQ(push.result.outcome, regions::PushOutcome::kEscaped);
+  EXPECT_EQ(push.result.outcome, mechanics::PushOutcome::kEscaped);
   EXPECT_FALSE(std::isfinite(push.result.first_contact_travel));
   ASSERT_FALSE(push.world_trajectory.empty());
   for (const SimulatedPose& pose : push.world_trajectory) {
@@ -266,7 +266,7 @@ TEST(RunSimulation, APushedDiskMovesAheadOfTheCircle) {
       "motion: {start: [0.0, 0.0], direction: [1, 1], distance: 0.2}\n"
       "physics: {mu: 0.5, pressure: uniform}\n");
   const SimulatedPush push = RunSimulation(s);
-  EXPECT_EQ(push.result.outcome, regions::PushOutcome::kMaxTravel);
+  EXPECT_EQ(push.result.outcome, mechanics::PushOutcome::kMaxTravel);
   const double first = push.result.first_contact_travel;
   EXPECT_NEAR(first, std::hypot(0.1, 0.1) - 0.043, 1e-9);
   const double ahead = (0.2 - first) / std::sqrt(2.0);

@@ -6,7 +6,7 @@
 
 #include <cmath>
 
-#include "geometry/errors.hpp"
+#include "geometry/errors/invalid_geometry.hpp"
 
 namespace pushgrasp::geometry {
 namespace {

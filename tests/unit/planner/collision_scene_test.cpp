@@ -9,7 +9,8 @@
 #include <filesystem>
 #include <random>
 
-#include "planner/robot_file.hpp"
+#include "planner/io/robot_file.hpp"
+#include "planner/io/scene_file.hpp"
 
 namespace pushgrasp::planner {
 namespace {

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "geometry/svg.hpp"
-#include "planner/scene.hpp"
+#include "planner/io/scene_file.hpp"
 
 namespace pushgrasp::planner {
 namespace {

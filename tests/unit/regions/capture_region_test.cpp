@@ -12,6 +12,10 @@
 #include "support/sampling.hpp"
 
 namespace pushgrasp::regions {
+
+using mechanics::HandGeometry;
+using mechanics::ObjectShape;
+using mechanics::PushParameterRanges;
 namespace {
 
 using testing::Uniform;

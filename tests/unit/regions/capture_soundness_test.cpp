@@ -17,12 +17,23 @@
 
 #include "regions/box_capture.hpp"
 #include "regions/capture_region.hpp"
-#include "regions/push_simulator.hpp"
+#include "regions/mechanics/push_simulator.hpp"
 #include "regions/sweep_capture.hpp"
 #include "support/hand.hpp"
 #include "support/sampling.hpp"
 
 namespace pushgrasp::regions {
+
+using mechanics::HandGeometry;
+using mechanics::ObjectShape;
+using mechanics::PushOutcome;
+using mechanics::PushParameterRanges;
+using mechanics::PushParameters;
+using mechanics::PusherProfile;
+using mechanics::SimulatePush;
+using mechanics::SimulatedPose;
+using mechanics::SimulationOptions;
+using mechanics::SimulationResult;
 namespace {
 
 using testing::Uniform;

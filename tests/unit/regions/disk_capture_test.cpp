@@ -12,6 +12,8 @@
 #include "support/sampling.hpp"
 
 namespace pushgrasp::regions {
+
+using mechanics::HandGeometry;
 namespace {
 
 using testing::Uniform;

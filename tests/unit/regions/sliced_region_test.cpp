@@ -9,6 +9,8 @@
 #include "regions/workspace_volume.hpp"
 
 namespace pushgrasp::regions {
+
+using mechanics::ObjectShape;
 namespace {
 
 PolygonSet Square(double x0, double y0, double size) { return PolygonSet::Rectangle({x0, y0}, {x0 + size, y0 + size}); }

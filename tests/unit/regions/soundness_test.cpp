@@ -13,6 +13,8 @@
 #include "support/sampling.hpp"
 
 namespace pushgrasp::regions {
+
+using mechanics::ObjectShape;
 namespace {
 
 using geometry::Ring2d;

@@ -6,6 +6,7 @@
 
 #include <filesystem>
 
+#include "geometry/errors/contract.hpp"
 #include "robot/kinematics.hpp"
 #include "robot/urdf_loader.hpp"
 
@@ -113,8 +114,10 @@ TEST(KinematicsTest, ChainsThatDoNotExistAreRefusedWithTheirNames) {
   auto message = [&](const std::string& base, const std::string& tool) {
     try {
       KinematicChain chain(model, base, tool);
-    } catch (const std::invalid_argument& e) {
-      return std::string(e.what());
+    } catch (const ContractViolation& e) {
+      EXPECT_EQ(e.file(), "robot/kinematics.cpp") << "contract violations name their source file";
+      EXPECT_GT(e.line(), 0);
+      return e.message();
     }
     return std::string("no error");
   };

@@ -189,7 +189,7 @@ TEST_F(UrdfLoaderTest, EachBadInputIsReportedWithFileAndLine) {
 TEST_F(UrdfLoaderTest, AllMeshProblemsAreReportedTogether) {
   std::string text = Edited("cube_mm.obj", "cube_gone.obj");
   text = testing::EditedOnce(text, "package://fixture_meshes/", "package://no_such_package/", "URDF");
-  const std::vector<geometry::Diagnostic> d = testing::DiagnosticsOf([&] { Load(text); });
+  const std::vector<pushgrasp::Diagnostic> d = testing::DiagnosticsOf([&] { Load(text); });
   EXPECT_EQ(d.size(), 2u) << testing::Joined(d);
 }
 

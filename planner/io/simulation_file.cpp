@@ -1,4 +1,4 @@
-#include "planner/simulation_file.hpp"
+#include "planner/io/simulation_file.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -10,16 +10,14 @@
 #include <utility>
 #include <vector>
 
-#include "planner/hand_file.hpp"
-#include "planner/yaml_reader.hpp"
+#include "planner/io/hand_file.hpp"
+#include "planner/io/internal/yaml_reader.hpp"
 
 namespace pushgrasp::planner {
 
-using geometry::Diagnostic;
-using geometry::InputError;
 using geometry::Vec2;
-using regions::ObjectShape;
-using regions::PressureModel;
+using mechanics::ObjectShape;
+using mechanics::PressureModel;
 
 Pose2WP Simulation::X_WP() const {
   return {start.x(), start.y(), geometry::WrapAngle(std::atan2(direction.y(), direction.x()) - M_PI / 2)};
@@ -99,12 +97,12 @@ double SignedDistance(const std::vector<Vec2>& polygon, const Vec2& a, const Vec
   return distance;
 }
 
-std::string PartName(const regions::RoundedSegment& part) {
+std::string PartName(const mechanics::RoundedSegment& part) {
   switch (part.part) {
-    case regions::RoundedSegment::Part::kPalm: return "palm";
-    case regions::RoundedSegment::Part::kFinger: return part.a.x() < 0 ? "left finger" : "right finger";
-    case regions::RoundedSegment::Part::kWrist: return "wrist";
-    case regions::RoundedSegment::Part::kPusher: return "disk";
+    case mechanics::RoundedSegment::Part::kPalm: return "palm";
+    case mechanics::RoundedSegment::Part::kFinger: return part.a.x() < 0 ? "left finger" : "right finger";
+    case mechanics::RoundedSegment::Part::kWrist: return "wrist";
+    case mechanics::RoundedSegment::Part::kPusher: return "disk";
   }
   return "part";
 }
@@ -168,14 +166,14 @@ struct PusherEntry {
   Simulation::PusherKind kind = Simulation::PusherKind::kCircle;
   double radius = 0;
   std::string hand_file;
-  std::optional<regions::HandGeometry> hand;
+  std::optional<mechanics::HandGeometry> hand;
   double aperture = 0;
-  regions::PusherProfile profile;
+  mechanics::PusherProfile profile;
 };
 
 /// The aperture's limits: the hand's (PushGraspProfile, operand for operand) and the object's
 /// fit between the fingers' inner sides.
-bool CheckAperture(Reader& reader, const Field& field, double aperture, const regions::HandGeometry& hand,
+bool CheckAperture(Reader& reader, const Field& field, double aperture, const mechanics::HandGeometry& hand,
                    const std::optional<ObjectShape>& shape) {
   const double r = hand.finger_radius;
   if (!(aperture > 2 * r && aperture / 2 + r <= hand.palm_width / 2)) {
@@ -240,7 +238,7 @@ std::optional<PusherEntry> ParsePusher(Reader& reader, const Field& field, const
     const std::optional<double> radius = radius_field ? ReadPositive(reader, *radius_field) : std::nullopt;
     if (!radius || !ok) return std::nullopt;
     entry.radius = *radius;
-    entry.profile = regions::PusherProfile::Circle(*radius);
+    entry.profile = mechanics::PusherProfile::Circle(*radius);
     return entry;
   }
 
@@ -362,7 +360,7 @@ std::optional<PhysicsEntry> ParsePhysics(Reader& reader, const Field& field, con
 
   if (const std::optional<Field> cof_field = fields.Optional("cof_offset")) {
     const std::optional<Vec2> cof = ReadPoint(reader, *cof_field);
-    if (cof && shape && !regions::RoundedPolygon::Footprint(*shape).Contains(*cof)) {
+    if (cof && shape && !mechanics::RoundedPolygon::Footprint(*shape).Contains(*cof)) {
       reader.Error(*cof_field, "the centre of friction must lie in the footprint (" + shape->Describe() + "), got [" +
                                    FormatNumber(cof->x()) + ", " + FormatNumber(cof->y()) + "]");
       ok = false;
@@ -374,14 +372,14 @@ std::optional<PhysicsEntry> ParsePhysics(Reader& reader, const Field& field, con
   if (entry.pressure == PressureModel::kPoint) {
     entry.c = kPointPressureCFraction * shape->BoundingRadius();
   } else if (entry.pressure) {
-    entry.c = regions::LimitSurfaceC(*shape, *entry.pressure);
+    entry.c = mechanics::LimitSurfaceC(*shape, *entry.pressure);
   }
   return entry;
 }
 
 struct OptionsEntry {
   std::optional<Field> step_field;
-  regions::SimulationOptions options;
+  mechanics::SimulationOptions options;
   bool ok = true;
 };
 
@@ -410,11 +408,11 @@ OptionsEntry ParseOptions(Reader& reader, const std::optional<Field>& field) {
 /// Reports a start pose where the object's footprint penetrates a pusher part by more than the
 /// contact tolerance (the simulator's own limit).
 void CheckStartClear(Reader& reader, const Simulation& simulation, const Field& pose_field) {
-  const regions::RoundedPolygon footprint = regions::RoundedPolygon::Footprint(simulation.shape);
+  const mechanics::RoundedPolygon footprint = mechanics::RoundedPolygon::Footprint(simulation.shape);
   const Pose2PO X_PO = simulation.X_PO();
   std::vector<Vec2> core;
   for (const Vec2& v_O : footprint.vertices) core.push_back(X_PO * v_O);
-  for (const regions::RoundedSegment& part : simulation.pusher.parts) {
+  for (const mechanics::RoundedSegment& part : simulation.pusher.parts) {
     const double gap = SignedDistance(core, part.a, part.b) - footprint.radius - part.radius;
     if (gap < -simulation.options.contact_tolerance) {
       reader.Error(pose_field, "at the start the object penetrates the pusher's " + PartName(part) + " by " +
@@ -491,7 +489,7 @@ Simulation ParseSimulation(const std::string& text, const std::string& file_name
   if (!simulation) throw std::logic_error("ParseSimulation: '" + file_name + "' lost a value without a diagnostic");
   // The checks above are meant to cover the simulator's; if they ever miss one, that is a bug here.
   try {
-    regions::RoundedPolygon::Footprint(simulation->shape).Validate();
+    mechanics::RoundedPolygon::Footprint(simulation->shape).Validate();
     simulation->Parameters().Validate();
     simulation->options.Validate();
   } catch (const std::invalid_argument& e) {

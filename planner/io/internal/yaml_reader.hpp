@@ -14,9 +14,9 @@
 #include <utility>
 #include <vector>
 
-#include "geometry/diagnostics.hpp"
+#include "geometry/errors/diagnostics.hpp"
 
-#include "regions/object_shape.hpp"
+#include "regions/mechanics/object_shape.hpp"
 
 namespace pushgrasp::planner::yaml {
 
@@ -98,11 +98,11 @@ class Reader {
   std::optional<std::vector<double>> ReadNumbers(const Field& field);
 
   /// The diagnostics reported so far, sorted by position (stable), leaving none.
-  std::vector<geometry::Diagnostic> TakeDiagnostics();
+  std::vector<Diagnostic> TakeDiagnostics();
 
  private:
   std::string file_;
-  std::vector<geometry::Diagnostic> diagnostics_;
+  std::vector<Diagnostic> diagnostics_;
 };
 
 /// The fields of a map node. Construction reports keys that are not scalars, duplicated, or not
@@ -127,19 +127,19 @@ class MapFields {
   std::vector<Field> fields_;  // first occurrence of each scalar key, in document order
 };
 
-/// The root node of the YAML document `text`. Throws geometry::InputError with one diagnostic
+/// The root node of the YAML document `text`. Throws InputError with one diagnostic
 /// for a syntax error ("invalid YAML: ...", located at yaml-cpp's mark) or for a document with
 /// no content ("the <what> is empty", no location; e.g. what = "scene file"). The root returned
 /// is defined and not null.
 YAML::Node ParseDocument(const std::string& text, const std::string& file_name, const std::string& what);
 
-/// The contents of the file at `path`. Throws geometry::InputError (one diagnostic naming
+/// The contents of the file at `path`. Throws InputError (one diagnostic naming
 /// `path`, no location) when it is a directory, cannot be opened or read, or exceeds
 /// `max_bytes` ("the <what> is larger than N MiB", N = max_bytes / 2^20).
 std::string ReadInputFile(const std::string& path, const std::string& what, std::size_t max_bytes);
 
 /// A MoveIt SolidPrimitive among `fields`: `type` (box or cylinder) and `dimensions` (box: x, y,
 /// z; cylinder: height, radius), every size > 0. Reports what is wrong and returns nullopt.
-std::optional<regions::ObjectShape> ParseShape(Reader& reader, const MapFields& fields);
+std::optional<mechanics::ObjectShape> ParseShape(Reader& reader, const MapFields& fields);
 
 }  // namespace pushgrasp::planner::yaml

@@ -1,4 +1,4 @@
-#include "regions/push_simulator.hpp"
+#include "regions/mechanics/push_simulator.hpp"
 
 #include <Eigen/LU>
 #include <Eigen/QR>
@@ -10,7 +10,9 @@
 #include <stdexcept>
 #include <tuple>
 
-namespace pushgrasp::regions {
+#include "geometry/errors/contract.hpp"
+
+namespace pushgrasp::mechanics {
 
 namespace {
 
@@ -865,7 +867,7 @@ bool InCaptureStrip(const Body& body, const Placed& placed, const PusherProfile&
 }
 
 void RequireFinite(const char* what, double value) {
-  if (!std::isfinite(value)) throw std::invalid_argument(std::string("SimulatePush: ") + what + " must be finite, got " + Show(value));
+  PUSHGRASP_REQUIRE(std::isfinite(value), std::string("SimulatePush: ") + what + " must be finite, got " + Show(value));
 }
 
 }  // namespace
@@ -1214,4 +1216,4 @@ SimulationResult SimulatePush(const RoundedPolygon& footprint, const SimulatedPo
   }
 }
 
-}  // namespace pushgrasp::regions
+}  // namespace pushgrasp::mechanics

@@ -1,4 +1,4 @@
-#include "planner/hand_file.hpp"
+#include "planner/io/hand_file.hpp"
 #include "support/diagnostics.hpp"
 
 #include <gtest/gtest.h>
@@ -17,8 +17,6 @@ namespace pushgrasp::planner {
 namespace {
 
 namespace fs = std::filesystem;
-using geometry::Diagnostic;
-using geometry::InputError;
 
 fs::path DataDir() {
   const char* env = std::getenv("PUSHGRASP_DATA_DIR");
@@ -57,7 +55,7 @@ std::vector<Diagnostic> Problems(const std::string& text) {
 
 
 TEST(LoadHand, BarrettHand) {
-  const regions::HandGeometry hand = LoadHand((DataDir() / "hands/barrett.yaml").string());
+  const mechanics::HandGeometry hand = LoadHand((DataDir() / "hands/barrett.yaml").string());
   EXPECT_EQ(hand.name, "barrett_like");
   EXPECT_DOUBLE_EQ(hand.palm_width, 0.28);
   EXPECT_DOUBLE_EQ(hand.finger_radius, 0.012);
@@ -73,12 +71,12 @@ TEST(LoadHand, BarrettHand) {
 }
 
 TEST(ParseHand, BaseHandLoads) {
-  const regions::HandGeometry hand = ParseHand(kBase, "hand.yaml");
+  const mechanics::HandGeometry hand = ParseHand(kBase, "hand.yaml");
   EXPECT_EQ(hand.name, "test_hand");
   EXPECT_DOUBLE_EQ(hand.palm_width, 0.28);
   EXPECT_EQ(hand.apertures, (std::vector<double>{0.08, 0.10, 0.12}));
   // One aperture is enough; comments and block sequences are fine.
-  const regions::HandGeometry one = ParseHand(Edited("[0.08, 0.10, 0.12]", "# one\n  - 0.1"), "hand.yaml");
+  const mechanics::HandGeometry one = ParseHand(Edited("[0.08, 0.10, 0.12]", "# one\n  - 0.1"), "hand.yaml");
   EXPECT_EQ(one.apertures, std::vector<double>{0.1});
 }
 
@@ -296,7 +294,7 @@ TEST(ParseHand, AcceptsExactlyWhatValidateAccepts) {
   for (const double palm : palms) {
     for (const double finger_length : finger_lengths) {
       for (const std::vector<double>& apertures : aperture_lists) {
-        regions::HandGeometry hand;
+        mechanics::HandGeometry hand;
         hand.name = "grid";
         hand.palm_width = palm;
         hand.finger_radius = r;
@@ -319,7 +317,7 @@ TEST(ParseHand, AcceptsExactlyWhatValidateAccepts) {
         EXPECT_EQ(problems.empty(), valid) << text << Joined(problems);
         for (const Diagnostic& d : problems) EXPECT_GE(d.line, 2) << d.ToString();
         if (problems.empty()) {
-          const regions::HandGeometry parsed = ParseHand(text, "grid.yaml");
+          const mechanics::HandGeometry parsed = ParseHand(text, "grid.yaml");
           EXPECT_EQ(parsed.palm_width, palm);
           EXPECT_EQ(parsed.finger_length, finger_length);
           EXPECT_EQ(parsed.apertures, apertures);

@@ -2,7 +2,7 @@
 // reported where it is: in the description file (typos, a chain that does not exist, chain
 // joints that differ from the URDF's), or in the URDF it names.
 
-#include "planner/robot_file.hpp"
+#include "planner/io/robot_file.hpp"
 
 #include <gtest/gtest.h>
 

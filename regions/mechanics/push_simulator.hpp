@@ -22,11 +22,11 @@
 #include <vector>
 
 #include "geometry/planar.hpp"
-#include "regions/hand_profile.hpp"
-#include "regions/object_shape.hpp"
-#include "regions/pushing_model.hpp"
+#include "regions/mechanics/hand_profile.hpp"
+#include "regions/mechanics/object_shape.hpp"
+#include "regions/mechanics/pushing_model.hpp"
 
-namespace pushgrasp::regions {
+namespace pushgrasp::mechanics {
 
 /// Most vertices of a simulated footprint polygon.
 inline constexpr int kMaxSimulatedVertices = 16;
@@ -170,4 +170,4 @@ std::optional<QuasiStaticSolution> SolveQuasiStaticTwist(std::span<const PointCo
                                                          const Eigen::Vector2d& v_p, double mu,
                                                          const LimitSurface& ls);
 
-}  // namespace pushgrasp::regions
+}  // namespace pushgrasp::mechanics

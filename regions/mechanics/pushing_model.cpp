@@ -1,10 +1,10 @@
-#include "regions/pushing_model.hpp"
+#include "regions/mechanics/pushing_model.hpp"
 
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
-namespace pushgrasp::regions {
+namespace pushgrasp::mechanics {
 
 using Eigen::Vector2d;
 
@@ -105,9 +105,9 @@ int VotedRotationSense(const PointContact& contact, const Vector2d& v_p, double 
   return Sign(votes);
 }
 
-}  // namespace pushgrasp::regions
+}  // namespace pushgrasp::mechanics
 
-namespace pushgrasp::regions {
+namespace pushgrasp::mechanics {
 
 double DiskPush::StickingHalfAngle() const { return std::atan(mu * (1 + radius * radius / (c * c))); }
 
@@ -137,4 +137,4 @@ double DiskPush::TravelToSlideOff(double alpha0) const {
   return lever / (1 - K()) * (std::log(std::tan(beta / 2)) - std::log(std::tan(a0 / 2))) + slide_from(beta);
 }
 
-}  // namespace pushgrasp::regions
+}  // namespace pushgrasp::mechanics

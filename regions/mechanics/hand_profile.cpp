@@ -1,18 +1,19 @@
-#include "regions/hand_profile.hpp"
+#include "regions/mechanics/hand_profile.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
-namespace pushgrasp::regions {
+#include "geometry/errors/contract.hpp"
+
+namespace pushgrasp::mechanics {
 
 namespace {
 
 void RequirePositive(const std::string& field, double value) {
-  if (!(std::isfinite(value) && value > 0)) {
-    throw std::invalid_argument("hand: " + field + " must be finite and > 0, got " + std::to_string(value));
-  }
+  PUSHGRASP_REQUIRE(std::isfinite(value) && value > 0,
+                    "hand: " + field + " must be finite and > 0, got " + std::to_string(value));
 }
 
 }  // namespace
@@ -90,4 +91,4 @@ PusherProfile HandGeometry::SweepProfile(double aperture) const {
   return profile;
 }
 
-}  // namespace pushgrasp::regions
+}  // namespace pushgrasp::mechanics

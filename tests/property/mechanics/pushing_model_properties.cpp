@@ -7,9 +7,9 @@
 
 #include <cmath>
 
-#include "regions/pushing_model.hpp"
+#include "regions/mechanics/pushing_model.hpp"
 
-namespace pushgrasp::regions {
+namespace pushgrasp::mechanics {
 namespace {
 
 using Eigen::Vector2d;
@@ -142,9 +142,9 @@ RC_GTEST_PROP(PushingModel, RotationSenseObeysTheVotingTheorem, ()) {
 }
 
 }  // namespace
-}  // namespace pushgrasp::regions
+}  // namespace pushgrasp::mechanics
 
-namespace pushgrasp::regions {
+namespace pushgrasp::mechanics {
 
 inline void showValue(const DiskPush& d, std::ostream& os) {
   os.precision(17);
@@ -208,4 +208,4 @@ RC_GTEST_PROP(DiskClosedForm, MoreFrictionOrLargerCMeansLongerTravel, ()) {
 }
 
 }  // namespace
-}  // namespace pushgrasp::regions
+}  // namespace pushgrasp::mechanics

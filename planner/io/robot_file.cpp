@@ -1,4 +1,4 @@
-#include "planner/robot_file.hpp"
+#include "planner/io/robot_file.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -6,14 +6,13 @@
 #include <stdexcept>
 #include <utility>
 
-#include "planner/hand_file.hpp"
-#include "planner/yaml_reader.hpp"
+#include "geometry/errors/contract.hpp"
+#include "planner/io/hand_file.hpp"
+#include "planner/io/internal/yaml_reader.hpp"
 #include "robot/urdf_loader.hpp"
 
 namespace pushgrasp::planner {
 
-using geometry::Diagnostic;
-using geometry::InputError;
 
 namespace {
 
@@ -95,8 +94,9 @@ LoadedRobot LoadRobot(const std::string& path) {
   std::optional<robot::KinematicChain> chain;
   try {
     chain.emplace(urdf.model, description.base_link, description.tool_link);
-  } catch (const std::invalid_argument& e) {
-    const std::string what = e.what();
+  } catch (const ContractViolation& e) {
+    // The chain's contract names the missing link; the user needs that, not our source line.
+    const std::string what = e.message();
     const bool at_base = what.find("base link") != std::string::npos && what.find("does not exist") != std::string::npos;
     throw InputError({At(path, at_base ? marks.base_link : marks.tool_link, what + " in " + description.urdf.string())});
   }
@@ -106,7 +106,7 @@ LoadedRobot LoadRobot(const std::string& path) {
                              description.tool_link + "' moves " + Listed(chain->JointNames()) + ", the file says " +
                              Listed(description.chain_joints))});
   }
-  regions::HandGeometry hand = LoadHand(description.hand.string());
+  mechanics::HandGeometry hand = LoadHand(description.hand.string());
   return {std::move(description), std::move(urdf.model), std::move(*chain), std::move(hand), std::move(urdf.warnings)};
 }
 

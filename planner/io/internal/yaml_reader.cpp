@@ -1,4 +1,4 @@
-#include "planner/yaml_reader.hpp"
+#include "planner/io/internal/yaml_reader.hpp"
 
 #include <algorithm>
 #include <cerrno>
@@ -13,8 +13,6 @@
 
 namespace pushgrasp::planner::yaml {
 
-using geometry::Diagnostic;
-using geometry::InputError;
 
 YAML::Mark MarkOf(const Field& field) {
   const bool value_located = field.value.IsDefined() && !field.value.IsNull() && !field.value.Mark().is_null();
@@ -300,14 +298,14 @@ std::string ReadInputFile(const std::string& path, const std::string& what, std:
   return text;
 }
 
-std::optional<regions::ObjectShape> ParseShape(Reader& reader, const MapFields& fields) {
+std::optional<mechanics::ObjectShape> ParseShape(Reader& reader, const MapFields& fields) {
   const std::optional<Field> type = fields.Required("type");
-  std::optional<regions::ObjectShape::Kind> kind;
+  std::optional<mechanics::ObjectShape::Kind> kind;
   if (type) {
     if (type->value.IsScalar() && type->value.Scalar() == "box") {
-      kind = regions::ObjectShape::Kind::kBox;
+      kind = mechanics::ObjectShape::Kind::kBox;
     } else if (type->value.IsScalar() && type->value.Scalar() == "cylinder") {
-      kind = regions::ObjectShape::Kind::kCylinder;
+      kind = mechanics::ObjectShape::Kind::kCylinder;
     } else if (type->value.IsScalar()) {
       reader.Error(*type, "unknown type " + Quoted(type->value.Scalar()) + " (allowed: box, cylinder)");
     } else {
@@ -318,7 +316,7 @@ std::optional<regions::ObjectShape> ParseShape(Reader& reader, const MapFields& 
   if (!dimensions) return std::nullopt;
   const std::optional<std::vector<double>> sizes = reader.ReadNumbers(*dimensions);
   if (!sizes || !kind) return std::nullopt;
-  const bool box = *kind == regions::ObjectShape::Kind::kBox;
+  const bool box = *kind == mechanics::ObjectShape::Kind::kBox;
   // MoveIt's SolidPrimitive order: BOX_X, BOX_Y, BOX_Z; CYLINDER_HEIGHT, CYLINDER_RADIUS.
   const std::vector<std::string> names =
       box ? std::vector<std::string>{"x", "y", "z"} : std::vector<std::string>{"height", "radius"};
@@ -336,8 +334,8 @@ std::optional<regions::ObjectShape> ParseShape(Reader& reader, const MapFields& 
     }
   }
   if (!ok) return std::nullopt;
-  if (box) return regions::ObjectShape::Box((*sizes)[0], (*sizes)[1], (*sizes)[2]);
-  return regions::ObjectShape::Cylinder((*sizes)[1], (*sizes)[0]);
+  if (box) return mechanics::ObjectShape::Box((*sizes)[0], (*sizes)[1], (*sizes)[2]);
+  return mechanics::ObjectShape::Cylinder((*sizes)[1], (*sizes)[0]);
 }
 
 }  // namespace pushgrasp::planner::yaml

@@ -1,14 +1,14 @@
 #pragma once
-/// Located diagnostics for untrusted input (scene files now, URDFs and meshes later), shared by
-/// every loader so that tools print them the same way (STYLE.md, Errors, rule 2). It sits in the
-/// bottom layer because every layer above has loaders.
+/// Located diagnostics for untrusted input (scene, hand, robot and simulation files, URDFs,
+/// meshes, command lines), shared by every loader so that tools print them the same way
+/// (STYLE.md, Errors, rule 2). It sits in the bottom layer because every layer above has loaders.
 
 #include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
 
-namespace pushgrasp::geometry {
+namespace pushgrasp {
 
 /// One problem found in an input: where it is and what is wrong.
 struct Diagnostic {
@@ -63,4 +63,4 @@ class InputError : public std::runtime_error {
   std::vector<Diagnostic> diagnostics_;
 };
 
-}  // namespace pushgrasp::geometry
+}  // namespace pushgrasp

@@ -1,4 +1,4 @@
-#include "planner/hand_file.hpp"
+#include "planner/io/hand_file.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -7,12 +7,10 @@
 #include <utility>
 #include <vector>
 
-#include "planner/yaml_reader.hpp"
+#include "planner/io/internal/yaml_reader.hpp"
 
 namespace pushgrasp::planner {
 
-using geometry::Diagnostic;
-using geometry::InputError;
 
 namespace {
 
@@ -102,7 +100,7 @@ std::optional<std::vector<double>> ParseApertures(Reader& reader, const Field& f
 
 }  // namespace
 
-regions::HandGeometry ParseHand(const std::string& text, const std::string& file_name) {
+mechanics::HandGeometry ParseHand(const std::string& text, const std::string& file_name) {
   const YAML::Node root = yaml::ParseDocument(text, file_name, "hand file");
 
   Reader reader(file_name);
@@ -138,7 +136,7 @@ regions::HandGeometry ParseHand(const std::string& text, const std::string& file
       !pushing_height.value || !apertures) {
     throw std::logic_error("ParseHand: '" + file_name + "' lost a value without a diagnostic");
   }
-  regions::HandGeometry hand;
+  mechanics::HandGeometry hand;
   hand.name = *name;
   hand.palm_width = *palm_width.value;
   hand.finger_radius = *finger_radius.value;
@@ -156,7 +154,7 @@ regions::HandGeometry ParseHand(const std::string& text, const std::string& file
   return hand;
 }
 
-regions::HandGeometry LoadHand(const std::string& path) {
+mechanics::HandGeometry LoadHand(const std::string& path) {
   return ParseHand(yaml::ReadInputFile(path, "hand file", kMaxHandFileBytes), path);
 }
 

@@ -11,9 +11,9 @@
 
 #include <Eigen/Core>
 
-#include "regions/object_shape.hpp"
+#include "regions/mechanics/object_shape.hpp"
 
-namespace pushgrasp::regions {
+namespace pushgrasp::mechanics {
 
 /// Object twist (vx, vy, omega) about the COF, object frame.
 using Twist = Eigen::Vector3d;
@@ -105,9 +105,9 @@ FaceStickingBounds FaceContactGammas(double p_x, double p_y, double mu, const Li
 /// two friction-cone edges and of the push direction (the majority of the three votes).
 int VotedRotationSense(const PointContact& contact, const Eigen::Vector2d& v_p, double mu);
 
-}  // namespace pushgrasp::regions
+}  // namespace pushgrasp::mechanics
 
-namespace pushgrasp::regions {
+namespace pushgrasp::mechanics {
 
 /// A disk (cylinder footprint) of radius R, COF at its centre, pushed at its rim by a circular
 /// pusher of radius r_pusher moving straight (MECHANICS.md section 4). alpha is the angle between
@@ -132,4 +132,4 @@ struct DiskPush {
   double TravelToSlideOff(double alpha0) const;
 };
 
-}  // namespace pushgrasp::regions
+}  // namespace pushgrasp::mechanics

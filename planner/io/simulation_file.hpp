@@ -7,19 +7,19 @@
 #include <optional>
 #include <string>
 
-#include "geometry/diagnostics.hpp"
+#include "geometry/errors/diagnostics.hpp"
 #include "geometry/planar.hpp"
 #include "geometry/pose2.hpp"
-#include "regions/hand_profile.hpp"
-#include "regions/object_shape.hpp"
-#include "regions/push_simulator.hpp"
-#include "regions/pushing_model.hpp"
+#include "regions/mechanics/hand_profile.hpp"
+#include "regions/mechanics/object_shape.hpp"
+#include "regions/mechanics/push_simulator.hpp"
+#include "regions/mechanics/pushing_model.hpp"
 
 namespace pushgrasp::planner {
 
 namespace frames {
 /// P: the pusher frame of a simulation at push travel 0, origin at the motion's start, +y along
-/// the push direction (regions/push_simulator.hpp). At travel s the pusher is at (0, s) in P.
+/// the push direction (regions/mechanics/push_simulator.hpp). At travel s the pusher is at (0, s) in P.
 struct Pusher {};
 }  // namespace frames
 
@@ -36,41 +36,41 @@ struct Simulation {
   enum class PusherKind { kCircle, kHand };
 
   std::string file{};  ///< the file name used in diagnostics
-  regions::ObjectShape shape;
+  mechanics::ObjectShape shape;
   geometry::Pose2WO X_WO;  ///< the object's start pose; theta wrapped to [-pi, pi]
 
   PusherKind pusher_kind = PusherKind::kCircle;
   double pusher_radius = 0;                     ///< kCircle: the disk's radius (> 0)
   std::string hand_file{};                      ///< kHand: the path, resolved against `file`'s directory
-  std::optional<regions::HandGeometry> hand{};  ///< kHand: the loaded hand
+  std::optional<mechanics::HandGeometry> hand{};  ///< kHand: the loaded hand
   double aperture = 0;                          ///< kHand: the distance between the finger axes
-  regions::PusherProfile pusher{};              ///< the pusher in P (the disk, or PushGraspProfile)
+  mechanics::PusherProfile pusher{};              ///< the pusher in P (the disk, or PushGraspProfile)
 
   geometry::Vec2 start = geometry::Vec2::Zero();  ///< where P's origin starts (world)
   geometry::Vec2 direction{0, 1};                  ///< unit push direction (world)
   double distance = 0;                             ///< push travel (> 0)
 
   double mu = 0;                                       ///< pusher-object friction (>= 0)
-  std::optional<regions::PressureModel> pressure{};    ///< where c came from; nullopt when c was given
+  std::optional<mechanics::PressureModel> pressure{};    ///< where c came from; nullopt when c was given
   double c = 0;                                        ///< the limit-surface constant used (> 0)
   geometry::Vec2 cof_offset = geometry::Vec2::Zero();  ///< centre of friction, object frame
 
   /// step and contact_tolerance from the file (or the defaults); max_travel = distance.
-  regions::SimulationOptions options{};
+  mechanics::SimulationOptions options{};
 
   /// The pusher frame at travel 0 in the world: origin `start`, rotated so +y is `direction`.
   Pose2WP X_WP() const;
   /// The object's start pose in P.
   Pose2PO X_PO() const { return X_WP().Inverse() * X_WO; }
   /// The parameters SimulatePush takes.
-  regions::PushParameters Parameters() const { return {mu, c, cof_offset}; }
+  mechanics::PushParameters Parameters() const { return {mu, c, cof_offset}; }
 };
 
 /// "uniform", "rim" or "point".
-std::string ToString(regions::PressureModel model);
+std::string ToString(mechanics::PressureModel model);
 
 /// Parses a simulation from YAML text. `file_name` locates diagnostics, and a relative hand
-/// path is resolved against its directory. Throws geometry::InputError listing every problem
+/// path is resolved against its directory. Throws InputError listing every problem
 /// found, each at file:line:column of the offending node: YAML syntax errors; missing, unknown
 /// (with a suggestion) or duplicate fields, and fields that do not belong to the pusher type;
 /// values of the wrong type; sizes, radii, distance, c, step or contact_tolerance not > 0, mu
@@ -84,7 +84,7 @@ std::string ToString(regions::PressureModel model);
 Simulation ParseSimulation(const std::string& text, const std::string& file_name);
 
 /// Reads and parses the simulation file at `path` (diagnostics name `path`). Throws
-/// geometry::InputError as ParseSimulation does, and also when the file cannot be read or
+/// InputError as ParseSimulation does, and also when the file cannot be read or
 /// exceeds kMaxSimulationFileBytes.
 Simulation LoadSimulation(const std::string& path);
 

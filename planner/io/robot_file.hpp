@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "geometry/diagnostics.hpp"
-#include "regions/hand_profile.hpp"
+#include "geometry/errors/diagnostics.hpp"
+#include "regions/mechanics/hand_profile.hpp"
 #include "robot/kinematics.hpp"
 #include "robot/package_paths.hpp"
 #include "robot/robot_model.hpp"
@@ -26,7 +26,7 @@ struct RobotDescription {
 };
 
 /// Parses a robot description from YAML text; relative paths resolve against `folder`.
-/// Throws geometry::InputError listing every problem, located at file:line:column: YAML syntax,
+/// Throws InputError listing every problem, located at file:line:column: YAML syntax,
 /// missing, unknown or duplicate fields, wrong types, empty names.
 RobotDescription ParseRobotDescription(const std::string& text, const std::string& file_name,
                                        const std::filesystem::path& folder);
@@ -36,12 +36,12 @@ struct LoadedRobot {
   RobotDescription description;
   robot::RobotModel model;
   robot::KinematicChain chain;
-  regions::HandGeometry hand;
+  mechanics::HandGeometry hand;
   std::vector<std::string> warnings;  ///< from the URDF (missing visual meshes)
 };
 
 /// Reads the description at `path`, then its URDF (robot::LoadUrdf), chain and hand. Throws
-/// geometry::InputError for every problem, each where it is: in the description file (also a
+/// InputError for every problem, each where it is: in the description file (also a
 /// chain that does not exist, at base_link / tool_link, and chain joints that differ from the
 /// URDF's chain, at chain_joints), in the URDF (file:line) or in the hand file.
 LoadedRobot LoadRobot(const std::string& path);

@@ -1,18 +1,15 @@
-#include "regions/parameter_ranges.hpp"
+#include "regions/mechanics/parameter_ranges.hpp"
 
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
-#include "regions/pushing_model.hpp"
+#include "geometry/errors/contract.hpp"
+#include "regions/mechanics/pushing_model.hpp"
 
-namespace pushgrasp::regions {
+namespace pushgrasp::mechanics {
 
 namespace {
-
-void Require(bool ok, const std::string& message) {
-  if (!ok) throw std::invalid_argument(message);
-}
 
 }  // namespace
 
@@ -24,19 +21,19 @@ PushParameterRanges PushParameterRanges::Defaults(const ObjectShape& shape) {
 }
 
 void PushParameterRanges::Validate(const ObjectShape& shape) const {
-  Require(std::isfinite(mu_lo) && std::isfinite(mu_hi) && 0 <= mu_lo && mu_lo <= mu_hi,
+  PUSHGRASP_REQUIRE(std::isfinite(mu_lo) && std::isfinite(mu_hi) && 0 <= mu_lo && mu_lo <= mu_hi,
           "parameter ranges: need 0 <= mu_lo <= mu_hi (finite), got [" + std::to_string(mu_lo) + ", " +
               std::to_string(mu_hi) + "]");
-  Require(std::isfinite(c_lo) && std::isfinite(c_hi) && 0 < c_lo && c_lo <= c_hi &&
+  PUSHGRASP_REQUIRE(std::isfinite(c_lo) && std::isfinite(c_hi) && 0 < c_lo && c_lo <= c_hi &&
               c_hi <= shape.BoundingRadius() * (1 + 1e-12),
           "parameter ranges: need 0 < c_lo <= c_hi <= the bounding radius " + std::to_string(shape.BoundingRadius()) +
               " m (no pressure distribution has more), got [" + std::to_string(c_lo) + ", " + std::to_string(c_hi) + "]");
-  Require(!cof_offsets.empty(), "parameter ranges: cof_offsets must not be empty");
+  PUSHGRASP_REQUIRE(!cof_offsets.empty(), "parameter ranges: cof_offsets must not be empty");
   for (const Vec2& cof : cof_offsets) {
-    Require(cof.allFinite() && shape.FootprintContains(cof), "parameter ranges: the centre of friction (" +
+    PUSHGRASP_REQUIRE(cof.allFinite() && shape.FootprintContains(cof), "parameter ranges: the centre of friction (" +
                                                                  std::to_string(cof.x()) + ", " + std::to_string(cof.y()) +
                                                                  ") is outside the footprint");
-    Require(!shape.IsRotationallySymmetric() || cof.isZero(),
+    PUSHGRASP_REQUIRE(!shape.IsRotationallySymmetric() || cof.isZero(),
             "parameter ranges: a cylinder's centre of friction must be its centre (the closed form assumes it)");
   }
 }
@@ -51,4 +48,4 @@ std::vector<PushParameters> PushParameterRanges::Extremes() const {
   return extremes;
 }
 
-}  // namespace pushgrasp::regions
+}  // namespace pushgrasp::mechanics

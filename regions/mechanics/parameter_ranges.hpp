@@ -4,10 +4,10 @@
 
 #include <vector>
 
-#include "regions/object_shape.hpp"
-#include "regions/push_simulator.hpp"
+#include "regions/mechanics/object_shape.hpp"
+#include "regions/mechanics/push_simulator.hpp"
 
-namespace pushgrasp::regions {
+namespace pushgrasp::mechanics {
 
 /// The admissible physical parameters: ranges, not values (MECHANICS.md section 1). A capture
 /// region is valid for every combination inside them.
@@ -34,4 +34,4 @@ struct PushParameterRanges {
 };
 
 
-}  // namespace pushgrasp::regions
+}  // namespace pushgrasp::mechanics

@@ -1,4 +1,4 @@
-#include "planner/simulation_file.hpp"
+#include "planner/io/simulation_file.hpp"
 #include "support/diagnostics.hpp"
 
 #include <gtest/gtest.h>
@@ -13,10 +13,8 @@ namespace pushgrasp::planner {
 namespace {
 
 namespace fs = std::filesystem;
-using geometry::Diagnostic;
-using geometry::InputError;
-using regions::ObjectShape;
-using regions::PressureModel;
+using mechanics::ObjectShape;
+using mechanics::PressureModel;
 
 fs::path DataDir() {
   const char* env = std::getenv("PUSHGRASP_DATA_DIR");
@@ -100,7 +98,7 @@ TEST(ParseSimulation, BaseLoads) {
   EXPECT_EQ(s.pressure, PressureModel::kUniform);
   EXPECT_DOUBLE_EQ(s.c, 2 * 0.033 / 3);
   EXPECT_EQ(s.cof_offset, geometry::Vec2::Zero());
-  const regions::SimulationOptions defaults;
+  const mechanics::SimulationOptions defaults;
   EXPECT_EQ(s.options.step, defaults.step);
   EXPECT_EQ(s.options.contact_tolerance, defaults.contact_tolerance);
   EXPECT_DOUBLE_EQ(s.options.max_travel, 0.2);

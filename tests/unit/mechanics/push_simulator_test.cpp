@@ -1,7 +1,7 @@
 // The quasi-static push simulator: step-size convergence (fixed and adaptive steps), the disk
 // closed form, the point-contact model, line contacts and funnelling, capture, and input checks.
 
-#include "regions/push_simulator.hpp"
+#include "regions/mechanics/push_simulator.hpp"
 
 #include <gtest/gtest.h>
 
@@ -12,10 +12,10 @@
 #include <random>
 #include <vector>
 
-#include "regions/parameter_ranges.hpp"
+#include "regions/mechanics/parameter_ranges.hpp"
 #include "support/hand.hpp"
 
-namespace pushgrasp::regions {
+namespace pushgrasp::mechanics {
 namespace {
 
 constexpr double kDeg = M_PI / 180;
@@ -471,4 +471,4 @@ TEST(PushSimulatorInputs, BadParametersThrow) {
 }
 
 }  // namespace
-}  // namespace pushgrasp::regions
+}  // namespace pushgrasp::mechanics

@@ -1,18 +1,20 @@
-#include "regions/object_shape.hpp"
+#include "regions/mechanics/object_shape.hpp"
 
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
 
-namespace pushgrasp::regions {
+#include "geometry/errors/contract.hpp"
+
+namespace pushgrasp::mechanics {
 
 namespace {
 void RequirePositive(const char* what, const char* name, double value) {
-  if (!(std::isfinite(value) && value > 0)) {
+  PUSHGRASP_REQUIRE(std::isfinite(value) && value > 0, [&] {
     std::ostringstream out;
     out << what << ": " << name << " must be finite and > 0, got " << value;
-    throw std::invalid_argument(out.str());
-  }
+    return out.str();
+  }());
 }
 }  // namespace
 
@@ -57,4 +59,4 @@ std::string ObjectShape::Describe() const {
   return out.str();
 }
 
-}  // namespace pushgrasp::regions
+}  // namespace pushgrasp::mechanics

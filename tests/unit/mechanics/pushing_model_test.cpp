@@ -1,12 +1,12 @@
 // The limit-surface constant c against direct integration of |r| over the support.
 
-#include "regions/pushing_model.hpp"
+#include "regions/mechanics/pushing_model.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-namespace pushgrasp::regions {
+namespace pushgrasp::mechanics {
 namespace {
 
 /// Mean of |r| under uniform pressure over the rectangle [-a, a] x [-b, b] (midpoint rule).
@@ -65,9 +65,9 @@ TEST(PushResponseTest, HeadOnPushThroughTheCofTranslates) {
 }
 
 }  // namespace
-}  // namespace pushgrasp::regions
+}  // namespace pushgrasp::mechanics
 
-namespace pushgrasp::regions {
+namespace pushgrasp::mechanics {
 namespace {
 
 TEST(DiskPushTest, HeadOnContactIsPushedForeverAndTravelShrinksOffCentre) {
@@ -84,9 +84,9 @@ TEST(DiskPushTest, HeadOnContactIsPushedForeverAndTravelShrinksOffCentre) {
 }
 
 }  // namespace
-}  // namespace pushgrasp::regions
+}  // namespace pushgrasp::mechanics
 
-namespace pushgrasp::regions {
+namespace pushgrasp::mechanics {
 namespace {
 
 // With a small c, a long lever and a large mu the cone edge nearer the push can turn past the
@@ -103,4 +103,4 @@ TEST(PushingModelTest, SlidingNeverNeedsAPullingForce) {
 }
 
 }  // namespace
-}  // namespace pushgrasp::regions
+}  // namespace pushgrasp::mechanics

@@ -13,7 +13,7 @@
 #include "geometry/planar.hpp"
 #include "geometry/polygon_set.hpp"
 
-namespace pushgrasp::regions {
+namespace pushgrasp::mechanics {
 
 using geometry::Vec2;
 
@@ -74,4 +74,4 @@ struct HandGeometry {
   PusherProfile SweepProfile(double aperture) const;
 };
 
-}  // namespace pushgrasp::regions
+}  // namespace pushgrasp::mechanics

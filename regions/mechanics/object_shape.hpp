@@ -6,7 +6,7 @@
 
 #include "geometry/polygon_set.hpp"
 
-namespace pushgrasp::regions {
+namespace pushgrasp::mechanics {
 
 using geometry::Bound;
 using geometry::PolygonSet;
@@ -49,4 +49,4 @@ class ObjectShape {
   PolygonSet footprint_outer_;
 };
 
-}  // namespace pushgrasp::regions
+}  // namespace pushgrasp::mechanics

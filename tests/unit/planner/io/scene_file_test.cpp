@@ -1,4 +1,4 @@
-#include "planner/scene.hpp"
+#include "planner/io/scene_file.hpp"
 #include "support/diagnostics.hpp"
 
 #include <gtest/gtest.h>
@@ -16,8 +16,6 @@ namespace pushgrasp::planner {
 namespace {
 
 namespace fs = std::filesystem;
-using geometry::Diagnostic;
-using geometry::InputError;
 
 fs::path DataDir() {
   const char* env = std::getenv("PUSHGRASP_DATA_DIR");
@@ -93,8 +91,7 @@ TEST(ParseScene, BaseSceneLoadsWithDefaults) {
   EXPECT_EQ(&scene.GoalObject(), &scene.objects[0]);
 
   const SceneObject& can = scene.objects[0];
-  EXPECT_EQ(can.line, 7);
-  EXPECT_EQ(can.shape.kind(), regions::ObjectShape::Kind::kCylinder);
+  EXPECT_EQ(can.shape.kind(), mechanics::ObjectShape::Kind::kCylinder);
   EXPECT_DOUBLE_EQ(can.shape.radius(), 0.033);
   EXPECT_DOUBLE_EQ(can.shape.height(), 0.12);
   EXPECT_DOUBLE_EQ(can.estimate.theta, 0.0);
@@ -103,8 +100,7 @@ TEST(ParseScene, BaseSceneLoadsWithDefaults) {
   EXPECT_DOUBLE_EQ(can.estimate.sigma_theta, kDefaultSigmaTheta);
 
   const SceneObject& box = scene.objects[1];
-  EXPECT_EQ(box.line, 12);
-  EXPECT_EQ(box.shape.kind(), regions::ObjectShape::Kind::kBox);
+  EXPECT_EQ(box.shape.kind(), mechanics::ObjectShape::Kind::kBox);
   EXPECT_DOUBLE_EQ(box.shape.size_x(), 0.1);
   EXPECT_DOUBLE_EQ(box.shape.size_y(), 0.06);
   EXPECT_DOUBLE_EQ(box.shape.height(), 0.2);
@@ -152,7 +148,7 @@ TEST(LoadScene, DefaultScene) {
   EXPECT_EQ(scene.objects.size(), 7u);
   EXPECT_EQ(scene.goal_object, "can");
   const SceneObject& can = scene.GoalObject();
-  EXPECT_EQ(can.shape.kind(), regions::ObjectShape::Kind::kCylinder);
+  EXPECT_EQ(can.shape.kind(), mechanics::ObjectShape::Kind::kCylinder);
   EXPECT_DOUBLE_EQ(can.shape.radius(), 0.033);
   EXPECT_DOUBLE_EQ(can.shape.height(), 0.12);
   EXPECT_DOUBLE_EQ(can.estimate.sigma_x, 0.02);
@@ -185,7 +181,7 @@ TEST(LoadScene, BoxGoalScene) {
   EXPECT_EQ(scene.name, "box_goal");
   const SceneObject& goal = scene.GoalObject();
   EXPECT_EQ(goal.name, "tea_box");
-  EXPECT_EQ(goal.shape.kind(), regions::ObjectShape::Kind::kBox);
+  EXPECT_EQ(goal.shape.kind(), mechanics::ObjectShape::Kind::kBox);
   EXPECT_DOUBLE_EQ(goal.shape.size_x(), 0.10);
   EXPECT_DOUBLE_EQ(goal.shape.size_y(), 0.06);
   EXPECT_DOUBLE_EQ(goal.shape.height(), 0.20);
