@@ -39,7 +39,7 @@ using pushgrasp::geometry::PolygonSet;
 using pushgrasp::geometry::PolygonWithHoles2d;
 using pushgrasp::geometry::Ring2d;
 using pushgrasp::geometry::Vec2;
-using pushgrasp::regions::CaptureRegion;
+using HandCaptureRegion = pushgrasp::regions::CaptureRegion<pushgrasp::geometry::frames::Hand>;
 using pushgrasp::mechanics::HandGeometry;
 using pushgrasp::mechanics::ObjectShape;
 using pushgrasp::mechanics::PusherProfile;
@@ -323,7 +323,7 @@ CaseReport RunCase(const Setup& setup, const RunConfig& config, std::mt19937_64&
   report.shape = setup.shape.Describe();
   report.aperture = setup.aperture;
   OurReport& ours = report.ours;
-  CaptureRegion region;
+  HandCaptureRegion region;
   if (!setup.IsBox()) {
     ours.time = TimeMedian(config.min_repetitions, config.min_seconds, [&] {
       region = PushGraspCaptureRegionInner(setup.shape, setup.hand, setup.aperture, kPushDistance, setup.ranges);
@@ -344,7 +344,7 @@ CaseReport RunCase(const Setup& setup, const RunConfig& config, std::mt19937_64&
     if (config.full_region) {
       const PushGraspCapture capture(setup.shape, setup.hand, setup.aperture, setup.ranges);
       const Clock::time_point start = Clock::now();
-      const CaptureRegion full = capture.Region(kPushDistance);
+      const HandCaptureRegion full = capture.Region(kPushDistance);
       ours.full_region_ms = ElapsedSeconds(start) * 1e3;
       ours.full_region_simulations = capture.Simulations();
       ours.full_region_slices = static_cast<int>(full.region.slices().size());
@@ -355,7 +355,7 @@ CaseReport RunCase(const Setup& setup, const RunConfig& config, std::mt19937_64&
     }
     report.grid_theta = kBoxSliceMiddle;
   }
-  const Slice& slice = SliceAt(region.region, report.grid_theta);
+  const Slice& slice = SliceAt(region.region.Untyped(), report.grid_theta);
   report.slice = slice.theta;
   if (setup.IsBox()) report.grid_theta = (slice.theta.lo + slice.theta.hi) / 2;
   ours.method = region.method;

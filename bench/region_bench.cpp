@@ -1,5 +1,5 @@
 /// region_bench: "is the object's uncertainty inside the goal region?" decided exactly
-/// (outer(U) ⊆ G, one SlicedRegion::Contains call) against the paper's check of N sampled poses,
+/// (outer(U) ⊆ G, one CertainlyInside call) against the paper's check of N sampled poses,
 /// on the same inputs in one run, plus the PolygonSet operations behind G at realistic sizes.
 /// Prints tables to stdout; `--json PATH` also writes the results as JSON. See bench/README.md.
 
@@ -43,6 +43,9 @@ using pushgrasp::mechanics::ObjectShape;
 using pushgrasp::regions::PoseGaussian;
 using pushgrasp::regions::Slice;
 using pushgrasp::regions::SlicedRegion;
+using GoalRegion = pushgrasp::regions::InnerRegion<pushgrasp::geometry::frames::World>;
+using Uncertainty = pushgrasp::regions::OuterRegion<pushgrasp::geometry::frames::World>;
+using pushgrasp::regions::CertainlyInside;
 using pushgrasp::regions::SupportSurface;
 using pushgrasp::regions::SweptFootprintPiecesOuter;
 using pushgrasp::regions::ThetaInterval;
@@ -157,7 +160,7 @@ std::vector<SampledPose> SampleUncertainty(const ObjectShape& shape, const PoseG
 
 /// The paper's test: are the first `n` sampled poses all in G? Stops at the first one outside,
 /// as a planner would.
-bool FirstPosesInside(const SlicedRegion& g, const std::vector<SampledPose>& poses, std::size_t n) {
+bool FirstPosesInside(const GoalRegion& g, const std::vector<SampledPose>& poses, std::size_t n) {
   for (std::size_t i = 0; i < n; ++i) {
     if (!g.ContainsPose(poses[i].x, poses[i].y, poses[i].theta)) return false;
   }
@@ -171,7 +174,7 @@ enum class TrueCrossing { kInside, kLeaves, kUndecided };
 /// ellipse (cross-sections are concentric; the largest is at the dtheta nearest 0). Its inscribed
 /// polygon not inside the slice proves U leaves G; circumscribed polygons inside every slice prove
 /// it does not. Preconditions: sigma_theta > 0 and e.theta +- k sigma_theta inside (-pi, pi).
-TrueCrossing ClassifyTrueUncertainty(const ObjectShape& shape, const PoseGaussian& e, const SlicedRegion& g) {
+TrueCrossing ClassifyTrueUncertainty(const ObjectShape& shape, const PoseGaussian& e, const GoalRegion& g) {
   const double epsilon = UncertaintyOptions{}.epsilon;
   const bool symmetric = shape.IsRotationallySymmetric();
   const double k = MahalanobisRadius(epsilon, symmetric ? 2 : 3);
@@ -196,19 +199,19 @@ TrueCrossing ClassifyTrueUncertainty(const ObjectShape& shape, const PoseGaussia
   return all_inside ? TrueCrossing::kInside : TrueCrossing::kUndecided;
 }
 
-/// The first translation t along the unit `direction` at which G.Contains(U + t direction) turns
+/// The first translation t along the unit `direction` at which CertainlyInside(U + t direction, G) turns
 /// false, starting from t = 0 where it holds: located to kRayStep by stepping, then bisected to
 /// kBisectionTolerance; the returned t is on the "not contained" side.
-double FirstExit(const SlicedRegion& g, const SlicedRegion& u, const Vec2& direction) {
+double FirstExit(const GoalRegion& g, const Uncertainty& u, const Vec2& direction) {
   double lo = 0, hi = kRayStep;
-  while (g.Contains(u.Translated(hi * direction))) {
+  while (CertainlyInside(u.Translated(hi * direction), g)) {
     lo = hi;
     hi += kRayStep;
     if (hi > kRayLimit) throw std::logic_error("FirstExit: U stays inside G beyond the table");
   }
   while (hi - lo > kBisectionTolerance) {
     const double mid = (lo + hi) / 2;
-    (g.Contains(u.Translated(mid * direction)) ? lo : hi) = mid;
+    (CertainlyInside(u.Translated(mid * direction), g) ? lo : hi) = mid;
   }
   return hi;
 }
@@ -258,7 +261,8 @@ struct ShapeReport {
 struct GoalCase {
   ObjectShape shape;
   PoseGaussian estimate;
-  SlicedRegion g, u;
+  GoalRegion g;
+  Uncertainty u;
   double g_build_ms = 0, u_build_ms = 0;
 };
 
@@ -270,25 +274,25 @@ GoalCase BuildGoalCase(const ObjectShape& shape, const PoseGaussian& estimate, c
   start = Clock::now();
   c.u = UncertaintyRegionOuter(shape, estimate);
   c.u_build_ms = ElapsedMs(start);
-  if (!c.g.Contains(c.u)) throw std::logic_error("setup: U of " + shape.Describe() + " is not inside G at its start pose");
+  if (!CertainlyInside(c.u, c.g)) throw std::logic_error("setup: U of " + shape.Describe() + " is not inside G at its start pose");
   return c;
 }
 
 ShapeReport BenchGoalShape(const GoalCase& goal, const RunConfig& config, std::mt19937_64& rng) {
-  const SlicedRegion& g = goal.g;
-  const SlicedRegion& u = goal.u;
+  const GoalRegion& g = goal.g;
+  const Uncertainty& u = goal.u;
   ShapeReport report;
   report.shape = goal.shape.Describe();
   report.g_build_ms = goal.g_build_ms;
   report.u_build_ms = goal.u_build_ms;
   report.g_slices = g.slices().size();
-  report.g_vertices = TotalVertices(g);
-  report.g_max_slice_vertices = MaxSliceVertices(g);
+  report.g_vertices = TotalVertices(g.Untyped());
+  report.g_max_slice_vertices = MaxSliceVertices(g.Untyped());
   report.u_slices = u.slices().size();
-  report.u_vertices = TotalVertices(u);
+  report.u_vertices = TotalVertices(u.Untyped());
 
   bool contained = false;
-  report.exact = TimeMedian(config, [&] { contained = g.Contains(u); });
+  report.exact = TimeMedian(config, [&] { contained = CertainlyInside(u, g); });
   if (!contained) throw std::logic_error("exact test changed its answer between repetitions");
 
   const std::vector<SampledPose> poses = SampleUncertainty(goal.shape, goal.estimate, kSampleCounts.back(), rng);
@@ -313,7 +317,7 @@ ShapeReport BenchGoalShape(const GoalCase& goal, const RunConfig& config, std::m
       shifted.x += offset.x();
       shifted.y += offset.y();
       ++row.cases;
-      row.exact_accepts += g.Contains(u.Translated(offset)) ? 1 : 0;
+      row.exact_accepts += CertainlyInside(u.Translated(offset), g) ? 1 : 0;
       const TrueCrossing truth = ClassifyTrueUncertainty(goal.shape, shifted, g);
       row.true_leaves += truth == TrueCrossing::kLeaves ? 1 : 0;
       row.true_undecided += truth == TrueCrossing::kUndecided ? 1 : 0;
@@ -335,19 +339,19 @@ struct OperationReport {
   Timing timing;
 };
 
-/// The PolygonSet operations GoalRegionInner and SlicedRegion::Contains perform, on the box's
+/// The PolygonSet operations GoalRegionInner and CertainlyInside perform, on the box's
 /// inputs at the G slice that holds the estimate's orientation.
 std::vector<OperationReport> BenchOperations(const GoalCase& box, const Scene& scene, const RunConfig& config) {
   const double theta = box.estimate.theta;
-  const ThetaInterval interval = SliceAt(box.g, theta).theta;
+  const ThetaInterval interval = SliceAt(box.g.Untyped(), theta).theta;
   const std::vector<PolygonSet> pieces = SweptFootprintPiecesOuter(box.shape.FootprintOuter(), interval,
                                                                    box.shape.IsRotationallySymmetric(), kSweepTolerance);
   const PolygonSet sweep = PolygonSet::UnionOf(pieces);
   const PolygonSet reflected_sweep = sweep.Reflected();
   // Every clutter object stands on the table, so this equals the area G is built against.
   const PolygonSet ngr_area = scene.ngr.Footprint();
-  const PolygonSet& u_slice = SliceAt(box.u, theta).xy;
-  const PolygonSet& g_slice = SliceAt(box.g, theta).xy;
+  const PolygonSet& u_slice = SliceAt(box.u.Untyped(), theta).xy;
+  const PolygonSet& g_slice = SliceAt(box.g.Untyped(), theta).xy;
 
   std::vector<OperationReport> ops;
   PolygonSet result;

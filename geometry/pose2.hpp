@@ -14,7 +14,8 @@ namespace pushgrasp::geometry {
 /// Frame tags. Add new ones as empty structs.
 namespace frames {
 struct World {};   ///< W: the workspace frame (z up).
-struct Hand {};    ///< H: palm centre, +y the pushing direction, x lateral.
+struct Hand {};    ///< H: palm centre, +y the pushing direction, x lateral (push-grasps).
+struct Sweep {};   ///< S: the sweeping surface's frame, +y the sweep direction (HandGeometry::SweepProfile).
 struct Object {};  ///< O: an object's body frame (footprint centred at its origin).
 }  // namespace frames
 
@@ -56,5 +57,7 @@ struct Pose2 {
 using Pose2WH = Pose2<frames::World, frames::Hand>;
 using Pose2WO = Pose2<frames::World, frames::Object>;
 using Pose2HO = Pose2<frames::Hand, frames::Object>;
+using Pose2WS = Pose2<frames::World, frames::Sweep>;
+using Pose2SO = Pose2<frames::Sweep, frames::Object>;
 
 }  // namespace pushgrasp::geometry

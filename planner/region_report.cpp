@@ -64,7 +64,8 @@ RegionReport ComputeRegionReport(const Scene& scene) {
   std::vector<regions::WorkspaceVolume> volumes;
   for (const SceneObject& object : scene.objects) {
     if (object.name == goal.name) continue;
-    const regions::SlicedRegion u = regions::UncertaintyRegionOuter(object.shape, object.estimate, uncertainty_options);
+    const regions::OuterRegion<geometry::frames::World> u =
+        regions::UncertaintyRegionOuter(object.shape, object.estimate, uncertainty_options);
     volumes.push_back(regions::VolumeOuter(object.shape, u, scene.support.height));
   }
   report.ngr = regions::WorkspaceVolume::UnionOf(volumes);
@@ -76,7 +77,7 @@ RegionReport ComputeRegionReport(const Scene& scene) {
   report.timings.goal_region_ms = ElapsedMs(start);
 
   start = Clock::now();
-  report.goal_contains_uncertainty = report.goal_region.Contains(report.uncertainty);
+  report.goal_contains_uncertainty = regions::CertainlyInside(report.uncertainty, report.goal_region);
   report.timings.containment_ms = ElapsedMs(start);
 
   report.uncertainty_measure = report.uncertainty.Measure();

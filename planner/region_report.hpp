@@ -9,7 +9,7 @@
 #include "geometry/polygon_set.hpp"
 #include "geometry/svg.hpp"
 #include "planner/scene.hpp"
-#include "regions/sliced_region.hpp"
+#include "regions/pose_region.hpp"
 #include "regions/workspace_volume.hpp"
 
 namespace pushgrasp::planner {
@@ -20,13 +20,13 @@ struct RegionTimings {
   double volume_ms = 0;       ///< Volume(o, U)
   double ngr_ms = 0;          ///< U(i) and Volume(i, U(i)) of every other object i, and their union
   double goal_region_ms = 0;  ///< G
-  double containment_ms = 0;  ///< G.Contains(U)
+  double containment_ms = 0;  ///< CertainlyInside(U, G)
 };
 
 struct RegionReport {
   std::string goal_object;
   /// U(o) = UncertaintyRegionOuter(o) (outer).
-  regions::SlicedRegion uncertainty;
+  regions::OuterRegion<geometry::frames::World> uncertainty;
   /// Volume(o, U) = FootprintVolumeOuter(o, U) (outer): the area o's footprint may cover.
   geometry::PolygonSet volume;
   /// Volume(o, U) extruded from the support height to o's top (outer).
@@ -34,7 +34,7 @@ struct RegionReport {
   /// NGR = union over the other objects i of VolumeOuter(i, U(i), support height) (outer).
   regions::WorkspaceVolume ngr;
   /// G = GoalRegionInner(o, support, NGR) (inner): poses of o on the support clear of the NGR.
-  regions::SlicedRegion goal_region;
+  regions::InnerRegion<geometry::frames::World> goal_region;
 
   double uncertainty_measure = 0;  ///< of U, m^2 rad
   int uncertainty_slices = 0;
@@ -46,7 +46,8 @@ struct RegionReport {
   /// nullopt when G is empty at that theta.
   std::optional<regions::Slice> goal_slice_at_estimate;
   double goal_slice_at_estimate_area = 0;  ///< m^2; 0 when there is no such slice
-  /// G ⊇ U: o is already somewhere it could be put down, whichever pose of U it is in. Exact.
+  /// CertainlyInside(U, G): o is already somewhere it could be put down, whichever pose of U it
+  /// is in. Exact.
   bool goal_contains_uncertainty = false;
   RegionTimings timings;
 };

@@ -122,6 +122,17 @@ BoxCapture::BoxCapture(const ObjectShape& shape, const HandGeometry& hand, doubl
 
 double BoxCapture::SimulationMargin() const { return std::max(1e-4, options_.simulation.step); }
 
+TracingTolerance BoxCapture::Tolerance() const {
+  return {.x_resolution = options_.x_resolution,
+          .theta_spacing = ThetaSpacing(),
+          .simulator = SimulationMargin(),
+          .theta_margin = ThetaMargin()};
+}
+
+double BoxCapture::ThetaMargin() const {
+  return options_.theta_margin ? *options_.theta_margin : shape_.BoundingRadius() * options_.theta_step / 2;
+}
+
 double BoxCapture::CaptureLine(double x, double theta) const {
   // Start far enough in front that nothing touches; T = start height - travel at capture.
   const double far = hand_.finger_length + shape_.BoundingRadius() + 0.01;
@@ -295,20 +306,38 @@ std::pair<CaptureTrace, PolygonSet> BoxCaptureSlices::Slice(const ThetaInterval&
   // push-grasp profile is mirror symmetric. T also depends on the COFs (BoxCapture's flags).
   const bool grasp = capture_.action() == PushAction::kPushGrasp;
   const Representative geometric = RepresentativeOf(theta, true, grasp);
-  auto front = fronts_.find(geometric.key);
-  if (front == fronts_.end()) front = fronts_.emplace(geometric.key, capture_.FrontRegion(geometric.theta)).first;
+  const auto front = EntryOf(fronts_, geometric.key, mutex_);
+  std::call_once(front->flag, [&] {
+    front->value = capture_.FrontRegion(geometric.theta);
+    front->ready.store(true, std::memory_order_release);
+  });
   const Representative mechanical = RepresentativeOf(theta, capture_.HalfTurnSymmetric(), capture_.MirrorSymmetric());
-  auto trace = traces_.find(mechanical.key);
-  if (trace == traces_.end()) trace = traces_.emplace(mechanical.key, capture_.Trace(mechanical.theta)).first;
-  CaptureTrace trace_here = mechanical.mirrored ? MirroredTrace(trace->second) : trace->second;
+  const auto trace = EntryOf(traces_, mechanical.key, mutex_);
+  std::call_once(trace->flag, [&] {
+    trace->value = capture_.Trace(mechanical.theta);
+    trace->ready.store(true, std::memory_order_release);
+  });
+  CaptureTrace trace_here = mechanical.mirrored ? MirroredTrace(trace->value) : trace->value;
   trace_here.theta = theta;
-  return {std::move(trace_here), geometric.mirrored ? front->second.MirroredX() : front->second};
+  return {std::move(trace_here), geometric.mirrored ? front->value.MirroredX() : front->value};
 }
 
 long long BoxCaptureSlices::Simulations() const {
   long long total = 0;
-  for (const auto& [key, trace] : traces_) total += trace.simulations;
+  const std::lock_guard<std::mutex> lock(mutex_);
+  for (const auto& [key, trace] : traces_) {
+    if (trace->ready.load(std::memory_order_acquire)) total += trace->value.simulations;
+  }
   return total;
+}
+
+template <class T>
+std::shared_ptr<BoxCaptureSlices::Once<T>> BoxCaptureSlices::EntryOf(
+    std::map<long long, std::shared_ptr<Once<T>>>& cache, long long key, std::mutex& mutex) {
+  const std::lock_guard<std::mutex> lock(mutex);
+  std::shared_ptr<Once<T>>& entry = cache[key];
+  if (!entry) entry = std::make_shared<Once<T>>();
+  return entry;
 }
 
 PolygonSet BoxCaptureSlices::Region(const ThetaInterval& theta, double distance) const {

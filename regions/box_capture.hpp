@@ -29,20 +29,29 @@
 ///  - the bottom is exact: poses whose footprint, swept over the slice, lies in front of the
 ///    hand (the hand's C-obstacle swept towards -y, removed with exact polygon operations).
 /// The result is an inner bound up to the stated tolerance (sampling in x and theta, simulator
-/// error), which the soundness test checks by simulating 10,000 poses inside it with fixed
-/// 0.1 mm steps (the tracer's own simulations take adaptive steps, BoxCaptureOptions).
+/// error). For decisions, the capture-region classes lower T further by a theta margin
+/// (ThetaMargin(): orientations between the traced ones) and say so (CaptureCertainty::kTraced,
+/// TracingTolerance in capture_region.hpp). The soundness test simulates 10,000 poses inside
+/// with fixed 0.1 mm steps (the tracer's own simulations take adaptive steps, BoxCaptureOptions),
+/// and the counterexample search simulates poses within millimetres of the boundary at
+/// orientations between the traced ones (box_counterexample_test.cpp).
 ///
 /// Cost: nearly all of it is simulation, about 40 orientations x 4 extremes per lateral sample
 /// and 100 to 300 lateral samples per 10 degree slice, 0.1 to 0.5 ms each; lateral samples run
 /// in parallel.
 
+#include <atomic>
 #include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
 #include <vector>
 
+#include "regions/capture_region.hpp"
 #include "regions/mechanics/hand_profile.hpp"
 #include "regions/mechanics/parameter_ranges.hpp"
-#include "regions/sliced_region.hpp"
 #include "regions/mechanics/push_simulator.hpp"
+#include "regions/sliced_region.hpp"
 
 namespace pushgrasp::regions {
 
@@ -66,6 +75,10 @@ struct BoxCaptureOptions {
   /// Push-grasp: d* beyond this counts as never captured (m). Sweep: the longest sweep the
   /// region holds for.
   double max_travel_after_contact = 0.3;
+  /// Lowering of T (m) for decisions, covering orientations between the traced ones; default
+  /// (nullopt): the bounding radius times half theta_step, twice the farthest a footprint point
+  /// moves between a pose and its nearest traced orientation (samples are theta_step / 2 apart).
+  std::optional<double> theta_margin;
 };
 
 /// T(x) on one slice at its x samples (increasing x); -infinity where some theta sample and
@@ -116,6 +129,14 @@ class BoxCapture {
 
   /// Margin subtracted from the top for the simulator's step error (m).
   double SimulationMargin() const;
+  /// Margin subtracted from the top for decisions, for orientations between the traced ones (m):
+  /// BoxCaptureOptions::theta_margin.
+  double ThetaMargin() const;
+  /// The largest gap between the orientations traced in a slice (rad): theta_step / 2.
+  double ThetaSpacing() const { return options_.theta_step / 2; }
+  /// The resolutions and margins of the traced regions (capture_region.hpp).
+  TracingTolerance Tolerance() const;
+  const BoxCaptureOptions& options() const { return options_; }
 
   PushAction action() const { return action_; }
   /// Whether T(x, theta + pi) = T(x, theta) (the COF set is closed under negation) and whether
@@ -153,7 +174,8 @@ class BoxCapture {
 
 /// The slices of a BoxCapture's regions, traced when first asked for and shared between slices
 /// that its symmetries map onto each other (a half turn; the mirror x -> -x, theta -> -theta).
-/// Not thread-safe (the caches fill lazily).
+/// Thread-safe: const methods may run concurrently; each representative slice is traced once,
+/// by the first thread that asks for it (others asking for it wait; other slices go on).
 class BoxCaptureSlices {
  public:
   explicit BoxCaptureSlices(BoxCapture capture) : capture_(std::move(capture)) {}
@@ -164,14 +186,28 @@ class BoxCaptureSlices {
   std::pair<CaptureTrace, PolygonSet> Slice(const ThetaInterval& theta) const;
 
   const BoxCapture& capture() const { return capture_; }
-  /// Simulations run so far for the cached traces.
+  /// Simulations run for the traces completed so far.
   long long Simulations() const;
 
  private:
+  /// A value computed once, by the first thread that needs it.
+  template <class T>
+  struct Once {
+    std::once_flag flag;
+    std::atomic<bool> ready{false};  ///< set once `value` is complete
+    T value;
+  };
+  /// The entry for `key`, made empty if there is none (under the lock; the value is filled
+  /// outside it).
+  template <class T>
+  static std::shared_ptr<Once<T>> EntryOf(std::map<long long, std::shared_ptr<Once<T>>>& cache, long long key,
+                                          std::mutex& mutex);
+
   BoxCapture capture_;
   // By representative slice: its lower end in units of 1e-9 rad.
-  mutable std::map<long long, CaptureTrace> traces_;
-  mutable std::map<long long, PolygonSet> fronts_;
+  mutable std::mutex mutex_;
+  mutable std::map<long long, std::shared_ptr<Once<CaptureTrace>>> traces_;
+  mutable std::map<long long, std::shared_ptr<Once<PolygonSet>>> fronts_;
 };
 
 }  // namespace pushgrasp::regions

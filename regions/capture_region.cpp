@@ -24,6 +24,15 @@ std::vector<ThetaInterval> Slicing(const ObjectShape& shape, const CaptureOption
 
 }  // namespace
 
+std::string ToString(PushDistanceStatus status) {
+  switch (status) {
+    case PushDistanceStatus::kSucceeded: return "succeeded";
+    case PushDistanceStatus::kBeyondMaximum: return "beyond the maximum distance";
+    case PushDistanceStatus::kNotCapturable: return "not capturable";
+  }
+  return "unknown";
+}
+
 struct PushGraspCapture::Impl {
   ObjectShape shape;
   HandGeometry hand;
@@ -44,30 +53,31 @@ struct PushGraspCapture::Impl {
     }
   }
 
-  double Tolerance(double disk_gap) const {
-    if (disk) return disk_gap;
-    const BoxCaptureOptions o = options.box ? *options.box : BoxCaptureOptions{};
-    return std::max(o.x_resolution, o.y_tolerance) + box->capture().SimulationMargin();
-  }
-
-  CaptureRegion RegionOn(double distance, const std::vector<ThetaInterval>& slices) const {
+  CaptureRegion<frames::Hand> RegionOn(double distance, const std::vector<ThetaInterval>& slices) const {
     PUSHGRASP_REQUIRE(std::isfinite(distance) && distance >= 0, "push distance must be finite and >= 0");
-    CaptureRegion result;
+    CaptureRegion<frames::Hand> result;
     result.aperture = aperture;
     result.distance = distance;
     if (disk) {
       DiskCapture::InnerPolygonResult inner = disk->InnerPolygon(distance, options.tolerance);
-      result.region = SlicedRegion::FullCircle(std::move(inner.polygon));
-      result.tolerance = Tolerance(inner.certified_gap);
+      // Inner by the closed form's certified error bounds (disk_capture.hpp).
+      result.region = InnerRegion<frames::Hand>(SlicedRegion::FullCircle(std::move(inner.polygon)));
+      result.certainty = CaptureCertainty::kCertified;
+      result.tolerance = inner.certified_gap;
       result.method = "closed form (disk sliding round the fingertips at mu_hi, c_hi)";
       return result;
     }
+    // Traced: lowering T by the theta margin is the region of a push shorter by it.
+    const TracingTolerance tracing = box->capture().Tolerance();
     std::vector<Slice> out;
     for (const ThetaInterval& t : slices) {
-      out.push_back({t, box->Region(t, distance)});
+      out.push_back({t, box->Region(t, distance - tracing.theta_margin)});
     }
-    result.region = SlicedRegion(std::move(out));
-    result.tolerance = Tolerance(0);
+    result.region = InnerRegion<frames::Hand>(SlicedRegion(std::move(out)));
+    result.certainty = CaptureCertainty::kTraced;
+    result.tracing = tracing;
+    const BoxCaptureOptions& o = box->capture().options();
+    result.tolerance = std::max(o.x_resolution, o.y_tolerance) + tracing.Margin();
     result.method = "boundary tracing with the simulator (worst of the parameter extremes)";
     return result;
   }
@@ -88,9 +98,11 @@ PushGraspCapture::~PushGraspCapture() = default;
 PushGraspCapture::PushGraspCapture(PushGraspCapture&&) noexcept = default;
 PushGraspCapture& PushGraspCapture::operator=(PushGraspCapture&&) noexcept = default;
 
-CaptureRegion PushGraspCapture::Region(double distance) const { return impl_->RegionOn(distance, impl_->slicing); }
+CaptureRegion<frames::Hand> PushGraspCapture::Region(double distance) const {
+  return impl_->RegionOn(distance, impl_->slicing);
+}
 
-CaptureRegion PushGraspCapture::RegionOver(double distance, const ThetaInterval& theta) const {
+CaptureRegion<frames::Hand> PushGraspCapture::RegionOver(double distance, const ThetaInterval& theta) const {
   return impl_->RegionOn(distance, impl_->SlicesOver(theta));
 }
 
@@ -98,14 +110,11 @@ int PushGraspCapture::Simulations() const {
   return impl_->box ? static_cast<int>(impl_->box->Simulations()) : 0;
 }
 
-MinimumPushDistance PushGraspCapture::MinimumDistance(const SlicedRegion& uncertainty_in_hand,
+MinimumPushDistance PushGraspCapture::MinimumDistance(const OuterRegion<frames::Hand>& uncertainty_in_hand,
                                                       double max_distance) const {
   PUSHGRASP_REQUIRE(std::isfinite(max_distance) && max_distance > 0, "max_distance must be finite and > 0");
   MinimumPushDistance result;
-  if (uncertainty_in_hand.IsEmpty()) {
-    result.possible = true;
-    return result;
-  }
+  if (uncertainty_in_hand.IsEmpty()) return result;
   const double tolerance = impl_->options.tolerance;
   std::vector<ThetaInterval> needed;
   for (const Slice& s : uncertainty_in_hand.slices()) {
@@ -113,7 +122,7 @@ MinimumPushDistance PushGraspCapture::MinimumDistance(const SlicedRegion& uncert
       if (std::find(needed.begin(), needed.end(), t) == needed.end()) needed.push_back(t);
     }
   }
-  auto contains = [&](double d) { return impl_->RegionOn(d, needed).region.Contains(uncertainty_in_hand); };
+  auto contains = [&](double d) { return CertainlyInside(uncertainty_in_hand, impl_->RegionOn(d, needed).region); };
   if (impl_->disk) {
     // D is convex along segments wherever the region's top is concave, so its maximum over U
     // is usually at a vertex; a lower bound in any case.
@@ -128,23 +137,25 @@ MinimumPushDistance PushGraspCapture::MinimumDistance(const SlicedRegion& uncert
       for (const geometry::Ring2d& hole : polygon.holes) raise_to_ring(hole);
     }
     if (!std::isfinite(result.lower_bound)) {
-      result.reason =
-          "U reaches poses no push captures (outside the fingers, head-on at a fingertip, or penetrating the hand)";
+      result.Fail(PushDistanceStatus::kNotCapturable,
+                  "U reaches poses no push captures (outside the fingers, head-on at a fingertip, or penetrating "
+                  "the hand)");
       return result;
     }
   }
   if (result.lower_bound > max_distance) {
-    result.reason = "U needs a push of at least " + std::to_string(result.lower_bound) + " m, more than the maximum " +
-                    std::to_string(max_distance) + " m";
+    result.Fail(PushDistanceStatus::kBeyondMaximum, "U needs a push of at least " + std::to_string(result.lower_bound) +
+                                                        " m, more than the maximum " + std::to_string(max_distance) +
+                                                        " m");
     return result;
   }
   if (!contains(max_distance)) {
-    result.reason = "U is not inside the capture region even at the maximum push distance " +
-                    std::to_string(max_distance) + " m (it penetrates the hand, reaches past the fingers, or "
-                    "holds poses that escape)";
+    result.Fail(PushDistanceStatus::kNotCapturable,
+                "U is not inside the capture region even at the maximum push distance " +
+                    std::to_string(max_distance) +
+                    " m (it penetrates the hand, reaches past the fingers, or holds poses that escape)");
     return result;
   }
-  result.possible = true;
   if (impl_->disk) {
     // Step up from the lower bound by growing multiples of the tolerance (the region's top is
     // within it of the exact one), then certify by exact containment.
@@ -167,14 +178,14 @@ MinimumPushDistance PushGraspCapture::MinimumDistance(const SlicedRegion& uncert
   return result;
 }
 
-std::vector<UncertaintyAlongPush> PushGraspCapture::UncertaintyDuringPush(double distance, int steps) const {
+std::vector<PosesAfterTravel<frames::Hand>> PushGraspCapture::UncertaintyDuringPush(double distance, int steps) const {
   PUSHGRASP_REQUIRE(steps >= 1, "steps must be >= 1");
   PUSHGRASP_REQUIRE(std::isfinite(distance) && distance >= 0, "push distance must be finite and >= 0");
-  const SlicedRegion in_hand = InHandOuter(impl_->options.tolerance);
-  std::vector<UncertaintyAlongPush> along;
+  const OuterRegion<frames::Hand> in_hand = InHandOuter(impl_->options.tolerance);
+  std::vector<PosesAfterTravel<frames::Hand>> along;
   for (int k = 0; k <= steps; ++k) {
     const double travel = k == steps ? distance : distance * k / steps;
-    const CaptureRegion c = Region(distance - travel);
+    const CaptureRegion<frames::Hand> c = Region(distance - travel);
     // C(a, d - s) lies within the tolerance of its inner region; when that is empty, it is at
     // most the contact line on the palm, which the in-hand region covers.
     std::vector<Slice> grown;
@@ -183,17 +194,20 @@ std::vector<UncertaintyAlongPush> PushGraspCapture::UncertaintyDuringPush(double
         grown.push_back({slice.theta, slice.xy.DilatedByDisk(c.tolerance, geometry::Bound::kOuter)});
       }
     }
-    along.push_back({travel, in_hand.Union(SlicedRegion(std::move(grown)))});
+    // Every captured pose is within c.tolerance of the region (its tightness), so the grown
+    // region is an outer bound of C(a, d - s).
+    along.push_back({travel, in_hand.Union(OuterRegion<frames::Hand>(SlicedRegion(std::move(grown))))});
   }
   return along;
 }
 
-SlicedRegion PushGraspCapture::InHandOuter(double tolerance) const {
+OuterRegion<frames::Hand> PushGraspCapture::InHandOuter(double tolerance) const {
   PUSHGRASP_REQUIRE(std::isfinite(tolerance) && tolerance > 0, "tolerance must be finite and > 0");
   const Impl& m = *impl_;
   if (m.disk) {
     const double g = m.disk->GapHalfWidth() + tolerance, r = m.shape.radius();
-    return SlicedRegion::FullCircle(PolygonSet::Rectangle({-g, r - tolerance}, {g, r + tolerance}));
+    return OuterRegion<frames::Hand>(
+        SlicedRegion::FullCircle(PolygonSet::Rectangle({-g, r - tolerance}, {g, r + tolerance})));
   }
   // Captured boxes touch the palm with the footprint inside the strip. Per slice: the centre's
   // |x| is at most the strip's half-width minus the smallest half-extent in x over the slice
@@ -222,17 +236,18 @@ SlicedRegion PushGraspCapture::InHandOuter(double tolerance) const {
     if (half < 0) continue;
     slices.push_back({t, PolygonSet::Rectangle({-half - tolerance, min_y - tolerance}, {half + tolerance, max_y + tolerance})});
   }
-  return SlicedRegion(std::move(slices));
+  return OuterRegion<frames::Hand>(SlicedRegion(std::move(slices)));
 }
 
-CaptureRegion PushGraspCaptureRegionInner(const ObjectShape& shape, const HandGeometry& hand, double aperture,
-                                          double distance, const PushParameterRanges& ranges,
-                                          const CaptureOptions& options) {
+CaptureRegion<frames::Hand> PushGraspCaptureRegionInner(const ObjectShape& shape, const HandGeometry& hand,
+                                                        double aperture, double distance,
+                                                        const PushParameterRanges& ranges,
+                                                        const CaptureOptions& options) {
   return PushGraspCapture(shape, hand, aperture, ranges, options).Region(distance);
 }
 
-SlicedRegion DirectGraspRegionInner(const ObjectShape& shape, const HandGeometry& hand, double aperture,
-                                    const CaptureOptions& options) {
+InnerRegion<frames::Hand> DirectGraspRegionInner(const ObjectShape& shape, const HandGeometry& hand, double aperture,
+                                                 const CaptureOptions& options) {
   hand.PushGraspProfile(aperture);  // validates the aperture
   const double inner_side = aperture / 2 - hand.finger_radius;
   const double tip_centre = hand.finger_length - hand.finger_radius;
@@ -251,7 +266,7 @@ SlicedRegion DirectGraspRegionInner(const ObjectShape& shape, const HandGeometry
     }
     slices.push_back({t, eroded->Intersection(centre_limit)});
   }
-  return SlicedRegion(std::move(slices));
+  return InnerRegion<frames::Hand>(SlicedRegion(std::move(slices)));
 }
 
 }  // namespace pushgrasp::regions

@@ -11,10 +11,11 @@
 #include <string>
 #include <vector>
 
+#include "geometry/errors/outcome.hpp"
 #include "regions/mechanics/hand_profile.hpp"
 #include "regions/mechanics/parameter_ranges.hpp"
 #include "regions/mechanics/object_shape.hpp"
-#include "regions/sliced_region.hpp"
+#include "regions/pose_region.hpp"
 
 namespace pushgrasp::regions {
 
@@ -33,42 +34,79 @@ struct CaptureOptions {
   std::shared_ptr<const BoxCaptureOptions> box;
 };
 
-/// An inner bound of the capture region C(a, d) with what it was built from.
+/// How a capture region's inner bound is known (README, The soundness invariant).
+enum class CaptureCertainty {
+  /// Cylinders: a closed form with certified error bounds; inner under the pushing model.
+  kCertified,
+  /// Boxes: traced with the simulator at stated resolutions (TracingTolerance), shrunk by its
+  /// margin before it is returned; inner under the model wherever the tracing resolves the true
+  /// boundary, which the counterexample search near the boundary checks.
+  kTraced,
+};
+
+/// What a traced capture region rests on, and the margin it is shrunk by.
+struct TracingTolerance {
+  double x_resolution = 0;    ///< m: lateral samples are at most this far apart where T changes
+  double theta_spacing = 0;   ///< rad: the largest gap between the orientations traced per slice
+  double simulator = 0;       ///< m: the simulator's step error, subtracted from T
+  double theta_margin = 0;    ///< m: subtracted from T for the orientations between the samples
+  /// Everything subtracted from the traced capture line before decisions (m): the region is
+  /// the traced one lowered by this along the push direction.
+  double Margin() const { return simulator + theta_margin; }
+};
+
+/// An inner bound of the capture region C(a, d), in the action's frame (frames::Hand for
+/// push-grasps, frames::Sweep for sweeps), with what it was built from.
+template <class Frame>
 struct CaptureRegion {
-  SlicedRegion region;  ///< inner bound, hand frame
+  /// What decisions use: certified (cylinders), or traced and shrunk by tracing->Margin() (boxes).
+  InnerRegion<Frame> region;
+  CaptureCertainty certainty = CaptureCertainty::kCertified;
+  std::optional<TracingTolerance> tracing;  ///< boxes only
   double aperture = 0;
   double distance = 0;
-  /// Every captured pose lies within this distance (m) of `region`: certified by the closed
-  /// form's error bounds for cylinders; for boxes the tracing resolution (x resolution, y
-  /// tolerance and simulator margin), checked by the soundness and tightness tests.
+  /// Tightness, not soundness: every captured pose lies within this distance (m) of `region`:
+  /// certified by the closed form's error bounds for cylinders; for boxes the tracing resolution
+  /// (x resolution, y tolerance, simulator and theta margins), checked by the tightness tests.
   double tolerance = 0;
   std::string method;  ///< how it was computed, for reports
 };
 
+/// Why no push distance captures U.
+enum class PushDistanceStatus {
+  kSucceeded,
+  kBeyondMaximum,  ///< U needs a longer push than the maximum allowed
+  kNotCapturable,  ///< U holds poses no push captures (outside the fingers, escaping, penetrating)
+};
+
 /// The smallest push distance d with U ⊆ C(a, d), for an uncertainty region U (outer bound)
 /// already expressed in the hand frame.
-struct MinimumPushDistance {
-  bool possible = false;
+struct MinimumPushDistance : Outcome<PushDistanceStatus> {
   /// A certified distance: U ⊆ C(a, distance) holds exactly for the region this class builds.
   double distance = 0;
   /// No distance below this captures all of U's vertices (cylinders: the largest required
   /// travel over them; boxes: the bisection's lower end), so `distance - lower_bound` bounds the
   /// distance from the optimum.
   double lower_bound = 0;
-  std::string reason;  ///< why it is impossible, if it is
 };
 
-/// An outer bound of the object's poses after push travel `travel` (MECHANICS.md section 6).
-struct UncertaintyAlongPush {
+/// "succeeded", "beyond the maximum distance", "not capturable".
+std::string ToString(PushDistanceStatus status);
+
+/// An outer bound of the object's poses after travel `travel` of a push or sweep (MECHANICS.md
+/// section 6), in the action's frame.
+template <class Frame>
+struct PosesAfterTravel {
   double travel = 0;
-  SlicedRegion region;  ///< outer bound, hand frame
+  OuterRegion<Frame> region;
 };
 
 /// Capture regions of one object by one hand at one aperture, for any push distance. Cylinders
 /// use the closed form (DiskCapture, with mu_hi and c_hi); boxes trace T(x, theta) with the
 /// simulator (BoxCapture), once per slice and only for the slices asked for: traces are cached,
-/// so after the first query every push distance costs polygon operations only. Not thread-safe
-/// (the cache is filled lazily).
+/// so after the first query every push distance costs polygon operations only. Safe to share
+/// between threads: const methods may run concurrently (each slice is traced once, by the first
+/// thread that needs it).
 class PushGraspCapture {
  public:
   /// Throws std::invalid_argument for bad input: sizes, an aperture the hand cannot take or the
@@ -80,20 +118,21 @@ class PushGraspCapture {
   PushGraspCapture& operator=(PushGraspCapture&&) noexcept;
 
   /// C(a, d), inner bound, every slice.
-  CaptureRegion Region(double distance) const;
+  CaptureRegion<frames::Hand> Region(double distance) const;
   /// C(a, d) on the slices overlapping `theta` only (what a containment test of U needs).
-  CaptureRegion RegionOver(double distance, const ThetaInterval& theta) const;
+  CaptureRegion<frames::Hand> RegionOver(double distance, const ThetaInterval& theta) const;
 
-  /// The smallest d <= max_distance with U ⊆ C(a, d), certified by exact containment.
-  MinimumPushDistance MinimumDistance(const SlicedRegion& uncertainty_in_hand, double max_distance) const;
+  /// The smallest d <= max_distance with U ⊆ C(a, d), certified by CertainlyInside.
+  MinimumPushDistance MinimumDistance(const OuterRegion<frames::Hand>& uncertainty_in_hand,
+                                      double max_distance) const;
 
   /// nu along a push of distance d: C(a, d - s) grown by its tolerance (outer up to it: exact
   /// for cylinders), united with the in-hand region; steps + 1 samples s = k d / steps.
-  std::vector<UncertaintyAlongPush> UncertaintyDuringPush(double distance, int steps) const;
+  std::vector<PosesAfterTravel<frames::Hand>> UncertaintyDuringPush(double distance, int steps) const;
 
   /// nu[1]: the object against the palm between the fingers (boxes: a face flush with the palm,
   /// theta within `tolerance` of a multiple of pi/2), thickened by `tolerance`. Outer bound.
-  SlicedRegion InHandOuter(double tolerance = 1e-4) const;
+  OuterRegion<frames::Hand> InHandOuter(double tolerance = 1e-4) const;
 
   /// Simulations run so far for box traces (0 for cylinders).
   int Simulations() const;
@@ -104,15 +143,16 @@ class PushGraspCapture {
 };
 
 /// Convenience: PushGraspCapture(...).Region(distance).
-CaptureRegion PushGraspCaptureRegionInner(const ObjectShape& shape, const HandGeometry& hand, double aperture,
-                                          double distance, const PushParameterRanges& ranges,
-                                          const CaptureOptions& options = {});
+CaptureRegion<frames::Hand> PushGraspCaptureRegionInner(const ObjectShape& shape, const HandGeometry& hand,
+                                                        double aperture, double distance,
+                                                        const PushParameterRanges& ranges,
+                                                        const CaptureOptions& options = {});
 
 /// The direct-grasp region (no push; the pick-and-place baseline): poses from which closing the
 /// fingers captures the object without pushing it, i.e. the footprint (swept over each slice)
 /// lies between the fingers' inner sides and in front of the palm, up to the fingertips, with
 /// the object's centre no further out than the fingertip circles' centres. Inner bound.
-SlicedRegion DirectGraspRegionInner(const ObjectShape& shape, const HandGeometry& hand, double aperture,
-                                    const CaptureOptions& options = {});
+InnerRegion<frames::Hand> DirectGraspRegionInner(const ObjectShape& shape, const HandGeometry& hand, double aperture,
+                                                 const CaptureOptions& options = {});
 
 }  // namespace pushgrasp::regions

@@ -15,12 +15,13 @@ std::vector<ThetaInterval> GoalSlicing(const ObjectShape& shape, const GoalRegio
 
 }  // namespace
 
-SlicedRegion StablePosesInner(const ObjectShape& shape, const PolygonSet& support, const GoalRegionOptions& options) {
+InnerRegion<frames::World> StablePosesInner(const ObjectShape& shape, const PolygonSet& support,
+                                            const GoalRegionOptions& options) {
   return GoalRegionInner(shape, {support, 0.0}, WorkspaceVolume(), options);
 }
 
-SlicedRegion GoalRegionInner(const ObjectShape& shape, const SupportSurface& surface, const WorkspaceVolume& ngr,
-                             const GoalRegionOptions& options) {
+InnerRegion<frames::World> GoalRegionInner(const ObjectShape& shape, const SupportSurface& surface,
+                                           const WorkspaceVolume& ngr, const GoalRegionOptions& options) {
   const PolygonSet blocked = ngr.AreaOverlapping(surface.z, surface.z + shape.height());
   std::vector<Slice> slices;
   for (const ThetaInterval& t : GoalSlicing(shape, options)) {
@@ -39,7 +40,7 @@ SlicedRegion GoalRegionInner(const ObjectShape& shape, const SupportSurface& sur
     if (!xy.IsEmpty() && !grown.empty()) xy = xy.Difference(PolygonSet::UnionOf(grown));
     slices.push_back({t, std::move(xy)});
   }
-  return SlicedRegion(std::move(slices));
+  return InnerRegion<frames::World>(SlicedRegion(std::move(slices)));
 }
 
 }  // namespace pushgrasp::regions

@@ -44,18 +44,19 @@ struct SweepCapture::Impl {
 
   const RoundedSegment& Surface() const { return profile.parts.front(); }
 
-  CaptureRegion RegionOn(double distance, const ThetaInterval& theta) const {
+  CaptureRegion<frames::Sweep> RegionOn(double distance, const ThetaInterval& theta) const {
     PUSHGRASP_REQUIRE(std::isfinite(distance) && distance >= 0, "the sweep distance must be finite and >= 0");
-    CaptureRegion result;
+    CaptureRegion<frames::Sweep> result;
     result.aperture = aperture;
     result.distance = distance;
     if (!box) {
       // The disk centres over the flat front, from first contact to d further out.
       const double front = Surface().a.y() + Surface().radius, r = shape.radius();
       if (distance > 2 * kMargin) {
-        result.region = SlicedRegion::FullCircle(PolygonSet::Rectangle(
-            {Surface().a.x() + kMargin, front + r + kMargin}, {Surface().b.x() - kMargin, front + r + distance - kMargin}));
+        result.region = InnerRegion<frames::Sweep>(SlicedRegion::FullCircle(PolygonSet::Rectangle(
+            {Surface().a.x() + kMargin, front + r + kMargin}, {Surface().b.x() - kMargin, front + r + distance - kMargin})));
       }
+      result.certainty = CaptureCertainty::kCertified;
       result.tolerance = 0;
       result.method = "closed form (a disk over a flat face translates with it)";
       return result;
@@ -64,12 +65,16 @@ struct SweepCapture::Impl {
     PUSHGRASP_REQUIRE(distance <= o.max_travel_after_contact,
             "box sweep regions hold for sweeps up to max_travel_after_contact = " +
                 std::to_string(o.max_travel_after_contact) + " m, asked for " + std::to_string(distance) + " m");
+    // Traced: lowering T by the theta margin is the region of a sweep shorter by it.
+    const TracingTolerance tracing = box->capture().Tolerance();
     std::vector<Slice> out;
     for (const ThetaInterval& t : UniformSlicing(options.slices, false)) {
-      if (t.lo <= theta.hi && theta.lo <= t.hi) out.push_back({t, box->Region(t, distance)});
+      if (t.lo <= theta.hi && theta.lo <= t.hi) out.push_back({t, box->Region(t, distance - tracing.theta_margin)});
     }
-    result.region = SlicedRegion(std::move(out));
-    result.tolerance = std::max(o.x_resolution, o.y_tolerance) + box->capture().SimulationMargin();
+    result.region = InnerRegion<frames::Sweep>(SlicedRegion(std::move(out)));
+    result.certainty = CaptureCertainty::kTraced;
+    result.tracing = tracing;
+    result.tolerance = std::max(o.x_resolution, o.y_tolerance) + tracing.Margin();
     result.method = "boundary tracing with the simulator (kept on the surface at every parameter extreme)";
     return result;
   }
@@ -82,16 +87,18 @@ SweepCapture::~SweepCapture() = default;
 SweepCapture::SweepCapture(SweepCapture&&) noexcept = default;
 SweepCapture& SweepCapture::operator=(SweepCapture&&) noexcept = default;
 
-CaptureRegion SweepCapture::Region(double distance) const { return impl_->RegionOn(distance, ThetaInterval{}); }
+CaptureRegion<frames::Sweep> SweepCapture::Region(double distance) const {
+  return impl_->RegionOn(distance, ThetaInterval{});
+}
 
-CaptureRegion SweepCapture::RegionOver(double distance, const ThetaInterval& theta) const {
+CaptureRegion<frames::Sweep> SweepCapture::RegionOver(double distance, const ThetaInterval& theta) const {
   return impl_->RegionOn(distance, theta);
 }
 
 long long SweepCapture::Simulations() const { return impl_->box ? impl_->box->Simulations() : 0; }
 
-std::vector<UncertaintyAlongPush> SweepCapture::UncertaintyDuring(const SlicedRegion& uncertainty_in_sweep,
-                                                                  double distance, int steps, double tolerance) const {
+std::vector<PosesAfterTravel<frames::Sweep>> SweepCapture::UncertaintyDuring(
+    const OuterRegion<frames::Sweep>& uncertainty_in_sweep, double distance, int steps, double tolerance) const {
   PUSHGRASP_REQUIRE(std::isfinite(distance) && distance >= 0, "the sweep distance must be finite and >= 0");
   PUSHGRASP_REQUIRE(steps >= 1, "steps must be >= 1");
   PUSHGRASP_REQUIRE(std::isfinite(tolerance) && tolerance > 0, "tolerance must be finite and > 0");
@@ -100,24 +107,25 @@ std::vector<UncertaintyAlongPush> SweepCapture::UncertaintyDuring(const SlicedRe
   // Untouched poses certainly do not overlap the surface: a footprint's inscribed disk may not
   // reach into it.
   const double inradius = std::min(shape.size_x(), shape.size_y()) / 2;
-  const SlicedRegion penetrating = SlicedRegion::FullCircle(impl_->profile.DilatedInner(inradius));
+  const InnerRegion<frames::Sweep> penetrating(SlicedRegion::FullCircle(impl_->profile.DilatedInner(inradius)));
   // Where touched objects travel, and from which travel on they can be there.
-  SlicedRegion band;
+  OuterRegion<frames::Sweep> band;
   const double reach = impl_->box ? shape.BoundingRadius() : shape.radius();
   if (!impl_->box) {
     const double r = shape.radius();
-    band = SlicedRegion::FullCircle(PolygonSet::Rectangle({extent.min.x(), r - tolerance}, {extent.max.x(), r + tolerance}));
+    band = OuterRegion<frames::Sweep>(SlicedRegion::FullCircle(
+        PolygonSet::Rectangle({extent.min.x(), r - tolerance}, {extent.max.x(), r + tolerance})));
   } else {
     std::vector<Slice> slices;
     for (const ThetaInterval& t : UniformSlicing(impl_->options.slices, false)) {
       slices.push_back({t, impl_->box->capture().ContactBandOuter(t, tolerance)});
     }
-    band = SlicedRegion(std::move(slices));
+    band = OuterRegion<frames::Sweep>(SlicedRegion(std::move(slices)));
   }
-  std::vector<UncertaintyAlongPush> along;
+  std::vector<PosesAfterTravel<frames::Sweep>> along;
   for (int k = 0; k <= steps; ++k) {
     const double travel = k == steps ? distance : distance * k / steps;
-    SlicedRegion region = uncertainty_in_sweep.Translated(Vec2(0, -travel)).Difference(penetrating);
+    OuterRegion<frames::Sweep> region = uncertainty_in_sweep.Translated(Vec2(0, -travel)).Difference(penetrating);
     if (!extent.IsEmpty() && extent.min.y() - travel <= reach + tolerance) region = region.Union(band);
     along.push_back({travel, std::move(region)});
   }

@@ -37,7 +37,7 @@ using mechanics::PushParameterRanges;
 
 /// Sweep capture regions of one object by the hand, in the sweep frame, for any sweep distance.
 /// The sweep profile does not depend on the aperture; it only has to be one the hand can take.
-/// Box traces are cached as in PushGraspCapture (not thread-safe).
+/// Box traces are cached as in PushGraspCapture (safe to share between threads).
 class SweepCapture {
  public:
   /// Throws std::invalid_argument for bad sizes, an aperture the hand cannot take, bad ranges
@@ -50,9 +50,9 @@ class SweepCapture {
 
   /// Inner bound of the sweep capture region for sweep distance d >= 0 (boxes: d <= the tracing
   /// options' max_travel_after_contact, else std::invalid_argument), every slice.
-  CaptureRegion Region(double distance) const;
+  CaptureRegion<frames::Sweep> Region(double distance) const;
   /// The same on the slices overlapping `theta` only.
-  CaptureRegion RegionOver(double distance, const ThetaInterval& theta) const;
+  CaptureRegion<frames::Sweep> RegionOver(double distance, const ThetaInterval& theta) const;
 
   /// Outer bounds of the object's poses during a sweep of distance d, for an object whose
   /// uncertainty region U (outer bound, sweep frame) lies in the sweep capture region: after
@@ -61,8 +61,9 @@ class SweepCapture {
   /// ride at y = R with their x unchanged (a band over U's x extent, full circle); boxes may
   /// turn and drift while they settle, so their band is every pose touching the surface, at
   /// every orientation (BoxCapture::ContactBandOuter). steps + 1 samples s = k d / steps.
-  std::vector<UncertaintyAlongPush> UncertaintyDuring(const SlicedRegion& uncertainty_in_sweep, double distance,
-                                                      int steps, double tolerance = 1e-4) const;
+  std::vector<PosesAfterTravel<frames::Sweep>> UncertaintyDuring(const OuterRegion<frames::Sweep>& uncertainty_in_sweep,
+                                                                 double distance, int steps,
+                                                                 double tolerance = 1e-4) const;
 
   /// Simulations run so far for box traces (0 for cylinders).
   long long Simulations() const;

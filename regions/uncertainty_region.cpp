@@ -54,7 +54,8 @@ double MahalanobisRadius(double epsilon, int dof) {
   return std::sqrt(hi);
 }
 
-SlicedRegion UncertaintyRegionOuter(const ObjectShape& shape, const PoseGaussian& e, const UncertaintyOptions& o) {
+OuterRegion<frames::World> UncertaintyRegionOuter(const ObjectShape& shape, const PoseGaussian& e,
+                                                  const UncertaintyOptions& o) {
   Validate(e, o);
   const double k = MahalanobisRadius(o.epsilon, Dof(shape));
   const geometry::Vec2 centre(e.x, e.y);
@@ -62,7 +63,7 @@ SlicedRegion UncertaintyRegionOuter(const ObjectShape& shape, const PoseGaussian
     return PolygonSet::Ellipse(centre, RoundUp(k * e.sigma_x * scale), RoundUp(k * e.sigma_y * scale),
                                o.polygon_sides, Bound::kOuter);
   };
-  if (shape.IsRotationallySymmetric()) return SlicedRegion::FullCircle(cross_section(1.0));
+  if (shape.IsRotationallySymmetric()) return OuterRegion<frames::World>(SlicedRegion::FullCircle(cross_section(1.0)));
 
   const double half_width = e.sigma_theta > 0 ? std::min(k * e.sigma_theta, M_PI) : 1e-9;
   const int count = e.sigma_theta > 0 ? o.slices : 1;  // a known orientation needs one slice
@@ -81,7 +82,7 @@ SlicedRegion UncertaintyRegionOuter(const ObjectShape& shape, const PoseGaussian
     const PolygonSet xy = cross_section(scale);
     for (const ThetaInterval& t : WrapToCircle(e.theta + a, e.theta + b)) slices.push_back({t, xy});
   }
-  return SlicedRegion(std::move(slices));
+  return OuterRegion<frames::World>(SlicedRegion(std::move(slices)));
 }
 
 bool InUncertaintyEllipsoid(const ObjectShape& shape, const PoseGaussian& e, const UncertaintyOptions& o, double x,

@@ -9,7 +9,7 @@
 /// sigmas are along the world axes; dtheta is the wrapped angle difference.
 
 #include "regions/mechanics/object_shape.hpp"
-#include "regions/sliced_region.hpp"
+#include "regions/pose_region.hpp"
 
 namespace pushgrasp::regions {
 
@@ -37,8 +37,8 @@ double MahalanobisRadius(double epsilon, int dof);
 /// over the slice (widened by kThetaSlack), semi-axes rounded up. sigma_theta = 0 gives one
 /// slice of width 2e-9 around theta. Throws std::invalid_argument for negative or non-finite
 /// sigmas, sigma_x or sigma_y of 0, or bad options.
-SlicedRegion UncertaintyRegionOuter(const ObjectShape& shape, const PoseGaussian& estimate,
-                                    const UncertaintyOptions& options = {});
+OuterRegion<frames::World> UncertaintyRegionOuter(const ObjectShape& shape, const PoseGaussian& estimate,
+                                                  const UncertaintyOptions& options = {});
 
 /// The true membership test of U (the ellipsoid itself), for tests and sampling.
 bool InUncertaintyEllipsoid(const ObjectShape& shape, const PoseGaussian& estimate, const UncertaintyOptions& options,

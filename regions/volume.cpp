@@ -4,7 +4,7 @@ namespace pushgrasp::regions {
 
 using mechanics::ObjectShape;
 
-PolygonSet FootprintVolumeOuter(const ObjectShape& shape, const SlicedRegion& poses, double tolerance) {
+PolygonSet FootprintVolumeOuter(const ObjectShape& shape, const OuterRegion<frames::World>& poses, double tolerance) {
   // One union over every (slice ⊕ convex sweep piece): the per-slice unions of
   // SlicedRegion::SweptFootprintSumOuter would only be united again.
   std::vector<PolygonSet> sums;
@@ -17,7 +17,8 @@ PolygonSet FootprintVolumeOuter(const ObjectShape& shape, const SlicedRegion& po
   return PolygonSet::UnionOf(sums);
 }
 
-WorkspaceVolume VolumeOuter(const ObjectShape& shape, const SlicedRegion& poses, double surface_z, double tolerance) {
+WorkspaceVolume VolumeOuter(const ObjectShape& shape, const OuterRegion<frames::World>& poses, double surface_z,
+                            double tolerance) {
   return WorkspaceVolume::Prism(FootprintVolumeOuter(shape, poses, tolerance), surface_z, surface_z + shape.height());
 }
 

@@ -38,7 +38,7 @@ pushgrasp_test(mechanics_property_tests
   LIBS pushgrasp::mechanics rapidcheck rapidcheck_gtest)
 
 pushgrasp_test(regions_unit_tests
-  SOURCES unit/regions/soundness_test.cpp unit/regions/sliced_region_test.cpp
+  SOURCES unit/regions/soundness_test.cpp unit/regions/sliced_region_test.cpp unit/regions/pose_region_test.cpp
           unit/regions/disk_capture_test.cpp unit/regions/capture_region_test.cpp
   LIBS pushgrasp::regions)
 
@@ -51,7 +51,7 @@ if(PUSHGRASP_SANITIZE)
   set(PUSHGRASP_SOUNDNESS_FILTER TEST_FILTER "CaptureSoundnessTest.*")
 endif()
 pushgrasp_test(capture_soundness_tests
-  SOURCES unit/regions/capture_soundness_test.cpp
+  SOURCES unit/regions/capture_soundness_test.cpp unit/regions/box_counterexample_test.cpp
   LIBS pushgrasp::regions
   ENV ${PUSHGRASP_SOUNDNESS_ENV}
   ${PUSHGRASP_SOUNDNESS_FILTER})

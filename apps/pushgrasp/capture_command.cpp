@@ -137,7 +137,19 @@ std::vector<Trajectory> SimulateTrajectories(const CaptureSetup& setup, const Ca
   return trajectories;
 }
 
-Json CaptureJson(const CaptureArguments& args, const CaptureSetup& setup, const regions::CaptureRegion& capture,
+/// How the region's inner bound is known, and for traced regions what it rests on.
+Json CertaintyJson(regions::CaptureCertainty certainty, const std::optional<regions::TracingTolerance>& tracing) {
+  if (certainty == regions::CaptureCertainty::kCertified || !tracing) return {{"kind", "certified"}};
+  return {{"kind", "traced"},
+          {"x_resolution", tracing->x_resolution},
+          {"theta_spacing", tracing->theta_spacing},
+          {"simulator_margin", tracing->simulator},
+          {"theta_margin", tracing->theta_margin},
+          {"margin", tracing->Margin()}};
+}
+
+template <class Frame>
+Json CaptureJson(const CaptureArguments& args, const CaptureSetup& setup, const regions::CaptureRegion<Frame>& capture,
                  const std::vector<Trajectory>& trajectories, double milliseconds, long long simulations) {
   const ObjectShape& shape = setup.shape;
   const bool box = shape.kind() == ObjectShape::Kind::kBox;
@@ -169,6 +181,7 @@ Json CaptureJson(const CaptureArguments& args, const CaptureSetup& setup, const 
                           {"cof_offsets", std::move(cofs)}}},
           {"method", capture.method},
           {"bound", "inner"},
+          {"certainty", CertaintyJson(capture.certainty, capture.tracing)},
           {"tolerance", capture.tolerance},
           {"measure", capture.region.Measure()},
           {"compute_ms", milliseconds},
@@ -177,8 +190,9 @@ Json CaptureJson(const CaptureArguments& args, const CaptureSetup& setup, const 
           {"trajectories", std::move(drawn)}};
 }
 
+template <class Frame>
 geometry::SvgDocument DrawCapture(const CaptureArguments& args, const CaptureSetup& setup,
-                                  const regions::CaptureRegion& capture, const regions::Slice* slice,
+                                  const regions::CaptureRegion<Frame>& capture, const regions::Slice* slice,
                                   const std::vector<Trajectory>& trajectories) {
   geometry::SvgDocument svg(kPictureWidthPx, kPictureMargin);
   const SvgStyle hand = Style("#d9d9d9", 1.0, "#6b6b6b", 1.0);
@@ -222,6 +236,34 @@ geometry::SvgDocument DrawCapture(const CaptureArguments& args, const CaptureSet
                setup.shape.Describe() + ", mu in [" + General(setup.ranges.mu_lo) + ", " +
                General(setup.ranges.mu_hi) + "]");
   return svg;
+}
+
+/// Computes the region of `capture` (a PushGraspCapture or a SweepCapture), writes and prints it.
+template <class Capture>
+int Report(const CaptureArguments& args, const CaptureSetup& setup_ref, const Capture& capture, std::ostream& out) {
+  const CaptureSetup* setup = &setup_ref;
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto region = capture.Region(args.distance);
+  const double milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  const long long simulations = capture.Simulations();
+  const regions::Slice* slice = DrawnSlice(region.region.Untyped(), args.theta);
+  const std::vector<Trajectory> trajectories = slice ? SimulateTrajectories(*setup, args, *slice) : std::vector<Trajectory>{};
+  const geometry::SvgDocument svg = DrawCapture(args, *setup, region, slice, trajectories);
+  const std::vector<OutputFile> files = {
+      {args.json, JsonFileText(CaptureJson(args, *setup, region, trajectories, milliseconds, simulations))},
+      {args.svg, svg.ToString()}};
+  WriteFilesAtomically(files);
+  int captured = 0;
+  for (const Trajectory& t : trajectories) captured += Succeeded(*setup, t.result);
+  out << (setup->sweep ? "sweep capture region of " : "capture region of ") << setup->shape.Describe() << " by '" << setup->hand.name << "' at aperture "
+      << General(args.aperture) << " m, push " << General(args.distance) << " m\n"
+      << "  method: " << region.method << "\n"
+      << "  " << Count(static_cast<int>(region.region.slices().size()), "slice") << ", measure "
+      << General(region.region.Measure()) << " m^2 rad, tolerance " << General(region.tolerance * 1e3) << " mm, "
+      << Fixed(milliseconds, 1) << " ms\n"
+      << (setup->sweep ? "  drawn trajectories kept on the surface: " : "  drawn trajectories captured: ") << captured << " of " << trajectories.size() << "\n";
+  PrintWritten(files, out);
+  return kExitOk;
 }
 
 }  // namespace
@@ -275,28 +317,7 @@ int RunCapture(const CaptureArguments& args, std::ostream& out) {
   } catch (const std::invalid_argument& e) {
     throw UsageError(e.what());
   }
-  const auto t0 = std::chrono::steady_clock::now();
-  const regions::CaptureRegion region = sweep ? sweep->Region(args.distance) : push_grasp->Region(args.distance);
-  const double milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  const long long simulations = sweep ? sweep->Simulations() : push_grasp->Simulations();
-  const regions::Slice* slice = DrawnSlice(region.region, args.theta);
-  const std::vector<Trajectory> trajectories = slice ? SimulateTrajectories(*setup, args, *slice) : std::vector<Trajectory>{};
-  const geometry::SvgDocument svg = DrawCapture(args, *setup, region, slice, trajectories);
-  const std::vector<OutputFile> files = {
-      {args.json, JsonFileText(CaptureJson(args, *setup, region, trajectories, milliseconds, simulations))},
-      {args.svg, svg.ToString()}};
-  WriteFilesAtomically(files);
-  int captured = 0;
-  for (const Trajectory& t : trajectories) captured += Succeeded(*setup, t.result);
-  out << (setup->sweep ? "sweep capture region of " : "capture region of ") << setup->shape.Describe() << " by '" << setup->hand.name << "' at aperture "
-      << General(args.aperture) << " m, push " << General(args.distance) << " m\n"
-      << "  method: " << region.method << "\n"
-      << "  " << Count(static_cast<int>(region.region.slices().size()), "slice") << ", measure "
-      << General(region.region.Measure()) << " m^2 rad, tolerance " << General(region.tolerance * 1e3) << " mm, "
-      << Fixed(milliseconds, 1) << " ms\n"
-      << (setup->sweep ? "  drawn trajectories kept on the surface: " : "  drawn trajectories captured: ") << captured << " of " << trajectories.size() << "\n";
-  PrintWritten(files, out);
-  return kExitOk;
+  return sweep ? Report(args, *setup, *sweep, out) : Report(args, *setup, *push_grasp, out);
 }
 
 Command AddCaptureCommand(CLI::App& app) {

@@ -14,7 +14,7 @@
 
 #include "geometry/planar.hpp"
 #include "geometry/polygon_set.hpp"
-#include "regions/sliced_region.hpp"
+#include "regions/pose_region.hpp"
 
 namespace CLI {
 class App;
@@ -65,6 +65,11 @@ Json PolygonsJson(const geometry::PolygonSet& set);
 
 /// {"bound": bound, "slices": [{"theta": [lo, hi], "polygons": ...}, ...]}.
 Json SlicedJson(const regions::SlicedRegion& region, const char* bound);
+/// SlicedJson with the bound the region's type says.
+template <geometry::Bound B, class Frame>
+Json RegionJson(const regions::PoseRegion<B, Frame>& region) {
+  return SlicedJson(region.Untyped(), B == geometry::Bound::kInner ? "inner" : "outer");
+}
 
 /// `json` as the text of an output file: indented by one space, with a final newline. Invalid
 /// UTF-8 (a file name need not be valid) is replaced, not thrown on.

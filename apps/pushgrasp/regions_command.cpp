@@ -60,10 +60,10 @@ Json ReportJson(const Scene& scene, const RegionReport& report) {
         {"goal_region", t.goal_region_ms},
         {"containment", t.containment_ms}}},
       {"regions",
-       {{"uncertainty", SlicedJson(report.uncertainty, "outer")},
+       {{"uncertainty", RegionJson(report.uncertainty)},
         {"volume", {{"bound", "outer"}, {"polygons", PolygonsJson(report.volume)}}},
         {"ngr_footprint", {{"bound", "outer"}, {"polygons", PolygonsJson(report.ngr.Footprint())}}},
-        {"goal_region", SlicedJson(report.goal_region, "inner")}}},
+        {"goal_region", RegionJson(report.goal_region)}}},
   };
 }
 

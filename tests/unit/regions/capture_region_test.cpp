@@ -24,8 +24,8 @@ HandGeometry Hand() { return testing::BarrettLikeHand(); }
 
 const ObjectShape kCan = ObjectShape::Cylinder(0.033, 0.12);
 
-SlicedRegion DiskRegion(const Vec2& centre, double radius) {
-  return SlicedRegion::FullCircle(PolygonSet::Disk(centre, radius, 32, Bound::kOuter));
+OuterRegion<frames::Hand> DiskRegion(const Vec2& centre, double radius) {
+  return OuterRegion<frames::Hand>(SlicedRegion::FullCircle(PolygonSet::Disk(centre, radius, 32, Bound::kOuter)));
 }
 
 TEST(CaptureRegionTest, DefaultRangesAreValidAndConservative) {
@@ -49,15 +49,15 @@ TEST(CaptureRegionTest, MinimumPushDistanceIsCertifiedAndNearItsLowerBound) {
   const CaptureOptions options;
   for (const double aperture : {0.10, 0.16, 0.24}) {
     for (const Vec2& centre : {Vec2(0, 0.20), Vec2(0.02, 0.15), Vec2(-0.03, 0.3)}) {
-      const SlicedRegion u = DiskRegion(centre, 0.015);
+      const OuterRegion<frames::Hand> u = DiskRegion(centre, 0.015);
       const PushGraspCapture capture(kCan, Hand(), aperture, ranges, options);
       const MinimumPushDistance m = capture.MinimumDistance(u, 1.0);
-      ASSERT_TRUE(m.possible) << m.reason;
-      EXPECT_TRUE(capture.Region(m.distance).region.Contains(u));
+      ASSERT_TRUE(m.Succeeded()) << m.reason;
+      EXPECT_TRUE(CertainlyInside(u, capture.Region(m.distance).region));
       EXPECT_GE(m.distance, m.lower_bound);
       EXPECT_LE(m.distance, m.lower_bound + 4 * options.tolerance) << "aperture " << aperture;
       // Nothing shorter than the lower bound captures U's farthest vertex.
-      EXPECT_FALSE(capture.Region(m.lower_bound - 1e-6).region.Contains(u));
+      EXPECT_FALSE(CertainlyInside(u, capture.Region(m.lower_bound - 1e-6).region));
     }
   }
 }
@@ -69,8 +69,11 @@ TEST(CaptureRegionTest, MinimumPushDistanceReportsImpossiblePushes) {
                                std::pair{DiskRegion({0.0, 0.03}, 0.01), "penetrating"},
                                std::pair{DiskRegion({0.0, 2.0}, 0.01), "too far"}}) {
     const MinimumPushDistance m = PushGraspCapture(kCan, Hand(), 0.16, ranges).MinimumDistance(u, 1.0);
-    EXPECT_FALSE(m.possible) << why;
+    EXPECT_FALSE(m.Succeeded()) << why;
     EXPECT_FALSE(m.reason.empty()) << why;
+    EXPECT_EQ(m.status, std::string(why) == "too far" ? PushDistanceStatus::kBeyondMaximum
+                                                      : PushDistanceStatus::kNotCapturable)
+        << why << ": " << m.reason;
   }
 }
 
@@ -82,10 +85,10 @@ TEST(CaptureRegionTest, NuStartsAroundTheCaptureRegionAndEndsInTheHand) {
   ASSERT_EQ(nu.size(), 11u);
   EXPECT_EQ(nu.front().travel, 0.0);
   EXPECT_EQ(nu.back().travel, d);
-  EXPECT_TRUE(nu.front().region.Contains(capture.Region(d).region));
-  EXPECT_TRUE(capture.InHandOuter().Contains(nu.back().region));
+  EXPECT_TRUE(nu.front().region.Untyped().Contains(capture.Region(d).region.Untyped()));
+  EXPECT_TRUE(capture.InHandOuter().Untyped().Contains(nu.back().region.Untyped()));
   for (std::size_t k = 1; k < nu.size(); ++k) {
-    EXPECT_TRUE(nu[k - 1].region.Contains(nu[k].region)) << "nu shrinks, step " << k;
+    EXPECT_TRUE(nu[k - 1].region.Untyped().Contains(nu[k].region.Untyped())) << "nu shrinks, step " << k;
   }
 }
 
@@ -93,7 +96,7 @@ TEST(CaptureRegionTest, DirectGraspSamplesFitBetweenTheFingers) {
   std::mt19937_64 rng(3);
   const HandGeometry hand = Hand();
   for (const ObjectShape& shape : {kCan, ObjectShape::Box(0.10, 0.06, 0.2)}) {
-    const SlicedRegion region = DirectGraspRegionInner(shape, hand, 0.24);
+    const SlicedRegion region = DirectGraspRegionInner(shape, hand, 0.24).Untyped();
     ASSERT_FALSE(region.IsEmpty()) << shape.Describe();
     int checked = 0;
     for (const Slice& slice : region.slices()) {

@@ -100,14 +100,14 @@ TEST(UncertaintyTest, MahalanobisRadiusMatchesChiSquareTables) {
 
 TEST(UncertaintyTest, SlicesAndSymmetry) {
   const PoseGaussian e{0.1, 0.2, 0.3, 0.02, 0.01, 0.05};
-  const SlicedRegion box_u = UncertaintyRegionOuter(ObjectShape::Box(0.1, 0.06, 0.2), e);
+  const SlicedRegion box_u = UncertaintyRegionOuter(ObjectShape::Box(0.1, 0.06, 0.2), e).Untyped();
   EXPECT_EQ(box_u.slices().size(), 16u);
   const double k3 = MahalanobisRadius(0.01, 3);
   EXPECT_NEAR(box_u.slices().front().theta.lo, 0.3 - k3 * 0.05, 1e-12);
   // The middle slices hold the largest cross-section; the end slices a smaller one.
   EXPECT_GT(box_u.slices()[8].xy.Area(), box_u.slices()[0].xy.Area());
   EXPECT_TRUE(box_u.slices()[8].xy.Contains(box_u.slices()[0].xy));
-  const SlicedRegion can_u = UncertaintyRegionOuter(ObjectShape::Cylinder(0.033, 0.12), e);
+  const SlicedRegion can_u = UncertaintyRegionOuter(ObjectShape::Cylinder(0.033, 0.12), e).Untyped();
   ASSERT_EQ(can_u.slices().size(), 1u);
   EXPECT_TRUE(can_u.slices()[0].theta.IsFullCircle());
   const double k2 = MahalanobisRadius(0.01, 2);
@@ -149,21 +149,21 @@ TEST(VolumeTest, PerSliceSweptSumsProjectToTheFootprintVolume) {
   // Two computations of the same set: per-slice sums then their union, and one union of all
   // (slice ⊕ convex sweep piece) sums.
   const ObjectShape box = ObjectShape::Box(0.1, 0.06, 0.2);
-  const SlicedRegion u = UncertaintyRegionOuter(box, {0.1, 0.0, 3.0, 0.01, 0.02, 0.1});
+  const SlicedRegion u = UncertaintyRegionOuter(box, {0.1, 0.0, 3.0, 0.01, 0.02, 0.1}).Untyped();
   const SlicedRegion swept = u.SweptFootprintSumOuter(box.FootprintOuter(), false);
   ASSERT_EQ(swept.slices().size(), u.slices().size());
   for (std::size_t i = 0; i < u.slices().size(); ++i) {
     EXPECT_EQ(swept.slices()[i].theta, u.slices()[i].theta);
     EXPECT_TRUE(swept.slices()[i].xy.Contains(u.slices()[i].xy));
   }
-  EXPECT_TRUE(swept.Projection() == FootprintVolumeOuter(box, u));
+  EXPECT_TRUE(swept.Projection() == FootprintVolumeOuter(box, OuterRegion<frames::World>(u)));
 }
 
 TEST(VolumeTest, VolumeContainsFootprintAtEveryEstimate) {
   const ObjectShape box = ObjectShape::Box(0.1, 0.06, 0.2);
   const PoseGaussian e{0.0, 0.0, 0.0, 0.01, 0.01, 0.1};
-  const SlicedRegion u = UncertaintyRegionOuter(box, e);
-  const WorkspaceVolume v = VolumeOuter(box, u, 0.75);
+  const SlicedRegion u = UncertaintyRegionOuter(box, e).Untyped();
+  const WorkspaceVolume v = VolumeOuter(box, OuterRegion<frames::World>(u), 0.75);
   ASSERT_EQ(v.bands().size(), 1u);
   EXPECT_DOUBLE_EQ(v.bands()[0].z0, 0.75);
   EXPECT_DOUBLE_EQ(v.bands()[0].z1, 0.95);

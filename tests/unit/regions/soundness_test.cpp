@@ -55,7 +55,7 @@ TEST_P(SoundnessTest, EllipsoidSamplesLieInUncertaintyOuter) {
   const UncertaintyOptions options;
   int samples = 0, violations = 0;
   for (const PoseGaussian& e : Estimates()) {
-    const SlicedRegion u = UncertaintyRegionOuter(shape, e, options);
+    const SlicedRegion u = UncertaintyRegionOuter(shape, e, options).Untyped();
     u.CheckInvariants();
     for (int i = 0; i < kSamples / 5; ++i, ++samples) {
       const Eigen::Vector3d q = PoseInEllipsoid(rng, shape, e, options);
@@ -117,7 +117,7 @@ void ExpectInnerSamplesTrue(const SlicedRegion& region, std::mt19937_64& rng, Tr
 TEST_P(SoundnessTest, StablePosesInnerSamplesFitOnTheSupport) {
   const ObjectShape& shape = GetParam();
   const PolygonSet support = Support();
-  const SlicedRegion stable = StablePosesInner(shape, support);
+  const SlicedRegion stable = StablePosesInner(shape, support).Untyped();
   stable.CheckInvariants();
   std::mt19937_64 rng(3);
   ExpectInnerSamplesTrue(stable, rng, [&](double x, double y, double theta) {
@@ -129,7 +129,7 @@ TEST_P(SoundnessTest, GoalRegionInnerSamplesFitAndAvoidTheNgr) {
   const ObjectShape& shape = GetParam();
   const PolygonSet support = Support();
   const WorkspaceVolume ngr = Ngr();
-  const SlicedRegion goal = GoalRegionInner(shape, {support, 0.75}, ngr);
+  const SlicedRegion goal = GoalRegionInner(shape, {support, 0.75}, ngr).Untyped();
   // The footprint's interior misses the NGR iff it lies in the closed complement of the NGR's
   // area in the object's height band (the high prism does not count).
   const PolygonSet free = PolygonSet::Rectangle({-1, -1}, {1, 1}).Difference(ngr.AreaOverlapping(0.75, 0.75 + shape.height()));

@@ -1,0 +1,187 @@
+// A focused search for counterexamples to traced box capture regions (issue 9): where a traced
+// region could be wrong is next to its boundary and at orientations the tracer did not simulate.
+// So starts are drawn within kBand of the region's boundary, at orientations halfway between
+// the traced theta samples, and each is simulated at every parameter extreme with fixed 0.1 mm
+// steps (the tracer's own simulations take adaptive steps). The region decisions use (shrunk by
+// the tracing's theta margin) must have no counterexample; the region as traced (no theta
+// margin) is searched the same way and its failure rate reported, which is what the margin is
+// for.
+//
+// PUSHGRASP_COUNTEREXAMPLE_SAMPLES sets the starts per region and case (default 100: a few
+// hundred in all, as CI runs it; 2,500 gives the nightly-size 10,000).
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <iostream>
+#include <random>
+#include <sstream>
+#include <string>
+
+#include "regions/capture_region.hpp"
+#include "regions/mechanics/push_simulator.hpp"
+#include "regions/sweep_capture.hpp"
+#include "support/hand.hpp"
+#include "support/sampling.hpp"
+
+namespace pushgrasp::regions {
+namespace {
+
+using mechanics::HandGeometry;
+using mechanics::ObjectShape;
+using mechanics::PushOutcome;
+using mechanics::PushParameterRanges;
+using mechanics::PushParameters;
+using mechanics::PusherProfile;
+using mechanics::SimulationOptions;
+using mechanics::SimulationResult;
+using testing::Uniform;
+
+/// Starts lie at most this far inside the region's boundary (m).
+constexpr double kBand = 3e-3;
+
+int SamplesPerRegion() {
+  const char* text = std::getenv("PUSHGRASP_COUNTEREXAMPLE_SAMPLES");
+  return text ? std::max(1, std::atoi(text)) : 100;
+}
+
+struct Start {
+  double x, y, theta;
+};
+
+/// An orientation of `slice` halfway between two neighbouring traced samples (BoxCapture traces
+/// a uniform grid of theta_step cells and each cell's middle), jittered by a sixteenth of a cell.
+double BetweenTracedSamples(const ThetaInterval& slice, double theta_step, std::mt19937_64& rng) {
+  const int cells = std::max(1, static_cast<int>(std::ceil(slice.Width() / theta_step - 1e-9)));
+  const double cell = slice.Width() / cells;
+  const int k = std::uniform_int_distribution<int>(0, cells - 1)(rng);
+  const double quarter = std::uniform_int_distribution<int>(0, 1)(rng) ? 0.25 : 0.75;
+  const double theta = slice.lo + cell * (k + quarter) + Uniform(rng, -cell / 16, cell / 16);
+  return std::clamp(theta, slice.lo, slice.hi);
+}
+
+/// `count` starts in `xy` within kBand of its boundary, at orientations between traced samples.
+std::vector<Start> StartsNearBoundary(const geometry::PolygonSet& xy, const ThetaInterval& slice, double theta_step,
+                                      int count, std::mt19937_64& rng) {
+  // Outside an outer bound of the erosion is certainly within kBand of the boundary.
+  const geometry::PolygonSet core = xy.ErodedByDisk(kBand, Bound::kOuter);
+  const geometry::Box2d box = xy.Bounds();
+  std::vector<Start> starts;
+  while (static_cast<int>(starts.size()) < count) {
+    const Vec2 p(Uniform(rng, box.min.x(), box.max.x()), Uniform(rng, box.min.y(), box.max.y()));
+    if (!xy.ContainsPoint(p) || core.ContainsPoint(p)) continue;
+    starts.push_back({p.x(), p.y(), BetweenTracedSamples(slice, theta_step, rng)});
+  }
+  return starts;
+}
+
+/// What one search found.
+struct Search {
+  int starts = 0;
+  int failures = 0;
+  std::string examples;  ///< the first few failures, ready to paste into a regression test
+};
+
+/// Simulates every start at every extreme for `travel`; a start fails if `kept` refuses one.
+template <class Kept>
+Search SimulateStarts(const std::vector<Start>& starts, const ObjectShape& shape, const PusherProfile& profile,
+                      const PushParameterRanges& ranges, double travel, Kept kept) {
+  SimulationOptions options;  // fixed 0.1 mm steps
+  options.record_trajectory = false;
+  options.max_travel = travel;
+  Search search;
+  for (const Start& s : starts) {
+    ++search.starts;
+    for (const PushParameters& params : ranges.Extremes()) {
+      const SimulationResult r = mechanics::SimulatePush(shape, {0, s.x, s.y, s.theta}, profile, params, options);
+      if (kept(r)) continue;
+      if (search.failures++ < 5) {
+        std::ostringstream why;
+        why.precision(17);
+        why << "start (" << s.x << ", " << s.y << ", " << s.theta << ") mu " << params.mu << " c " << params.c << ": "
+            << mechanics::ToString(r.outcome) << ", first contact at " << r.first_contact_travel << "\n";
+        search.examples += why.str();
+      }
+      break;
+    }
+  }
+  return search;
+}
+
+struct Case {
+  double aperture, distance;
+  ThetaInterval theta;  ///< orientations of the slice searched (one slice of the default 36)
+};
+
+const ObjectShape kBox = ObjectShape::Box(0.10, 0.06, 0.20);
+
+/// Searches `region_at(d)`'s slice over `c.theta` for decisions, and the traced region (the one
+/// for d + theta margin, since the margin lowers T), reporting both.
+template <class RegionAt, class Kept>
+void SearchCase(const Case& c, const char* action, RegionAt region_at, const PusherProfile& profile, Kept kept,
+                std::mt19937_64& rng) {
+  const PushParameterRanges ranges = PushParameterRanges::Defaults(kBox);
+  const auto decided = region_at(c.distance);
+  ASSERT_EQ(decided.certainty, CaptureCertainty::kTraced);
+  ASSERT_TRUE(decided.tracing.has_value());
+  const TracingTolerance tracing = *decided.tracing;
+  ASSERT_GT(tracing.theta_margin, 0.0);
+  const auto traced = region_at(c.distance + tracing.theta_margin);
+  ASSERT_EQ(decided.region.slices().size(), 1u);
+  ASSERT_EQ(traced.region.slices().size(), 1u);
+  const double theta_step = 2 * tracing.theta_spacing;
+  const Slice& decided_slice = decided.region.slices()[0];
+  const Slice& traced_slice = traced.region.slices()[0];
+  ASSERT_FALSE(decided_slice.xy.IsEmpty());
+  // The margin shrinks the region: decisions use a subset of what was traced.
+  EXPECT_TRUE(traced_slice.xy.Contains(decided_slice.xy));
+
+  const int n = SamplesPerRegion();
+  const Search for_decisions = SimulateStarts(
+      StartsNearBoundary(decided_slice.xy, decided_slice.theta, theta_step, n, rng), kBox, profile, ranges,
+      c.distance, [&](const SimulationResult& r) { return kept(r, c.distance); });
+  const Search as_traced = SimulateStarts(
+      StartsNearBoundary(traced_slice.xy, traced_slice.theta, theta_step, n, rng), kBox, profile, ranges,
+      c.distance, [&](const SimulationResult& r) { return kept(r, c.distance); });
+  std::cout << action << " a = " << c.aperture << ", d = " << c.distance << ", slice [" << decided_slice.theta.lo
+            << ", " << decided_slice.theta.hi << "]: " << for_decisions.failures << " of " << for_decisions.starts
+            << " starts near the boundary fail (shrunk by " << tracing.theta_margin * 1e3 << " mm); as traced "
+            << as_traced.failures << " of " << as_traced.starts << "\n";
+  EXPECT_EQ(for_decisions.starts, n);
+  EXPECT_EQ(for_decisions.failures, 0) << for_decisions.examples;
+}
+
+TEST(BoxCounterexampleSearch, PushGraspRegionsHoldNearTheirBoundaryBetweenTracedOrientations) {
+  const HandGeometry hand = testing::BarrettLikeHand();
+  const PushParameterRanges ranges = PushParameterRanges::Defaults(kBox);
+  std::mt19937_64 rng(91);
+  // Flush with the long side, near the diagonal, and near the short side at the widest aperture.
+  for (const Case& c : {Case{0.16, 0.15, {0.01, 0.16}}, Case{0.16, 0.12, {0.54, 0.68}},
+                        Case{0.24, 0.12, {1.23, 1.38}}}) {
+    const PushGraspCapture capture(kBox, hand, c.aperture, ranges);
+    SearchCase(
+        c, "push-grasp", [&](double d) { return capture.RegionOver(d, c.theta); }, hand.PushGraspProfile(c.aperture),
+        [](const SimulationResult& r, double d) {
+          return r.outcome == PushOutcome::kCaptured && r.capture_travel <= d;
+        },
+        rng);
+  }
+}
+
+TEST(BoxCounterexampleSearch, SweepRegionsHoldNearTheirBoundaryBetweenTracedOrientations) {
+  const HandGeometry hand = testing::BarrettLikeHand();
+  const SweepCapture sweep(kBox, hand, 0.16, PushParameterRanges::Defaults(kBox));
+  std::mt19937_64 rng(92);
+  const Case c{0.16, 0.12, {0.54, 0.68}};
+  SearchCase(
+      c, "sweep", [&](double d) { return sweep.RegionOver(d, c.theta); }, hand.SweepProfile(0.16),
+      [](const SimulationResult& r, double d) {
+        return r.outcome == PushOutcome::kMaxTravel && r.first_contact_travel <= d;
+      },
+      rng);
+}
+
+}  // namespace
+}  // namespace pushgrasp::regions
