@@ -5,7 +5,10 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <thread>
+#include <vector>
 
+#include "regions/box_capture.hpp"
 #include "regions/capture_region.hpp"
 #include "regions/disk_capture.hpp"
 #include "support/hand.hpp"
@@ -121,6 +124,44 @@ TEST(CaptureRegionTest, DirectGraspSamplesFitBetweenTheFingers) {
     }
     EXPECT_GT(checked, 100) << shape.Describe();
   }
+}
+
+// The planner evaluates directions in parallel: queries from several threads on one capture
+// object trace each slice once and agree with a serial evaluation.
+TEST(CaptureRegionTest, ConcurrentBoxQueriesTraceEachSliceOnceAndAgreeWithSerial) {
+  const ObjectShape box = ObjectShape::Box(0.10, 0.06, 0.20);
+  const PushParameterRanges ranges = PushParameterRanges::Defaults(box);
+  // Coarse tracing: this tests sharing, not accuracy.
+  auto coarse = std::make_shared<BoxCaptureOptions>();
+  coarse->theta_step = M_PI / 90;
+  coarse->x_resolution = 1e-3;
+  CaptureOptions options;
+  options.box = coarse;
+  const std::vector<ThetaInterval> asked = {{0.01, 0.16}, {0.54, 0.68}};
+  const PushGraspCapture serial(box, Hand(), 0.16, ranges, options);
+  std::vector<double> expected;
+  for (const ThetaInterval& t : asked) expected.push_back(serial.RegionOver(0.12, t).region.Measure());
+
+  const PushGraspCapture shared(box, Hand(), 0.16, ranges, options);
+  std::vector<std::vector<double>> measured(4);
+  std::vector<std::thread> threads;
+  for (std::size_t i = 0; i < measured.size(); ++i) {
+    threads.emplace_back([&, i] {
+      // Half the threads ask in the other order, so that both slices are contended.
+      for (std::size_t k = 0; k < asked.size(); ++k) {
+        const ThetaInterval& t = asked[i % 2 ? asked.size() - 1 - k : k];
+        measured[i].push_back(shared.RegionOver(0.12, t).region.Measure());
+      }
+    });
+  }
+  for (std::thread& t : threads) t.join();
+  for (std::size_t i = 0; i < measured.size(); ++i) {
+    for (std::size_t k = 0; k < asked.size(); ++k) {
+      const std::size_t which = i % 2 ? asked.size() - 1 - k : k;
+      EXPECT_EQ(measured[i][k], expected[which]) << "thread " << i << ", slice " << which;
+    }
+  }
+  EXPECT_EQ(shared.Simulations(), serial.Simulations()) << "each slice traced once";
 }
 
 }  // namespace
