@@ -1,14 +1,15 @@
 // A focused search for counterexamples to traced box capture regions (issue 9): where a traced
-// region could be wrong is next to its boundary and at orientations the tracer did not simulate.
-// So starts are drawn within kBand of the region's boundary, at orientations halfway between
-// the traced theta samples, and each is simulated at every parameter extreme with fixed 0.1 mm
+// region could be wrong is next to its traced boundary (the top: the capture line; the bottom is
+// exact geometry) and at orientations the tracer did not simulate. So starts are drawn within
+// kBand below the region's top, at orientations halfway between the traced theta samples, and each is simulated at every parameter extreme with fixed 0.1 mm
 // steps (the tracer's own simulations take adaptive steps). The region decisions use (shrunk by
 // the tracing's theta margin) must have no counterexample; the region as traced (no theta
 // margin) is searched the same way and its failure rate reported, which is what the margin is
 // for.
 //
-// PUSHGRASP_COUNTEREXAMPLE_SAMPLES sets the starts per region and case (default 100: a few
-// hundred in all, as CI runs it; 2,500 gives the nightly-size 10,000).
+// PUSHGRASP_COUNTEREXAMPLE_SAMPLES sets the starts per region and case (default 50: a few
+// hundred in all, as CI runs it; 2,500 gives the nightly-size 10,000 per kind of region). Each
+// start first finds its x's worst traced orientation (41 capture lines at 4 extremes).
 
 #include <gtest/gtest.h>
 
@@ -16,10 +17,12 @@
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
+#include <optional>
 #include <random>
 #include <sstream>
 #include <string>
 
+#include "regions/box_capture.hpp"
 #include "regions/capture_region.hpp"
 #include "regions/mechanics/push_simulator.hpp"
 #include "regions/sweep_capture.hpp"
@@ -44,35 +47,62 @@ constexpr double kBand = 3e-3;
 
 int SamplesPerRegion() {
   const char* text = std::getenv("PUSHGRASP_COUNTEREXAMPLE_SAMPLES");
-  return text ? std::max(1, std::atoi(text)) : 100;
+  return text ? std::max(1, std::atoi(text)) : 50;
 }
 
 struct Start {
   double x, y, theta;
 };
 
-/// An orientation of `slice` halfway between two neighbouring traced samples (BoxCapture traces
-/// a uniform grid of theta_step cells and each cell's middle), jittered by a sixteenth of a cell.
-double BetweenTracedSamples(const ThetaInterval& slice, double theta_step, std::mt19937_64& rng) {
+/// An orientation halfway between the traced orientation of `slice` where T(x) is smallest and a
+/// neighbour (BoxCapture traces a grid of theta_step cells and each cell's middle, so samples are
+/// theta_step / 2 apart), jittered by a sixteenth of that spacing: where a dip between samples
+/// would first show.
+double BetweenTracedSamples(const BoxCapture& tracer, const ThetaInterval& slice, double x, std::mt19937_64& rng) {
+  const double theta_step = tracer.options().theta_step;
   const int cells = std::max(1, static_cast<int>(std::ceil(slice.Width() / theta_step - 1e-9)));
-  const double cell = slice.Width() / cells;
-  const int k = std::uniform_int_distribution<int>(0, cells - 1)(rng);
-  const double quarter = std::uniform_int_distribution<int>(0, 1)(rng) ? 0.25 : 0.75;
-  const double theta = slice.lo + cell * (k + quarter) + Uniform(rng, -cell / 16, cell / 16);
+  const double spacing = slice.Width() / (2 * cells);
+  double worst_theta = slice.lo, worst = INFINITY;
+  for (int j = 0; j <= 2 * cells; ++j) {
+    const double theta = slice.lo + spacing * j;
+    const double t = tracer.CaptureLine(x, theta);
+    if (t < worst) worst = t, worst_theta = theta;
+  }
+  const double side = std::uniform_int_distribution<int>(0, 1)(rng) ? 0.5 : -0.5;
+  const double theta = worst_theta + side * spacing + Uniform(rng, -spacing / 16, spacing / 16);
   return std::clamp(theta, slice.lo, slice.hi);
 }
 
-/// `count` starts in `xy` within kBand of its boundary, at orientations between traced samples.
-std::vector<Start> StartsNearBoundary(const geometry::PolygonSet& xy, const ThetaInterval& slice, double theta_step,
-                                      int count, std::mt19937_64& rng) {
-  // Outside an outer bound of the erosion is certainly within kBand of the boundary.
-  const geometry::PolygonSet core = xy.ErodedByDisk(kBand, Bound::kOuter);
+/// The top of `xy`'s vertical cross-section at x (the traced capture line, lowered by the
+/// margins), to 1 µm, or nullopt if the line x misses `xy`. The bottom of a capture region is
+/// exact geometry (the front region); the top is where tracing could be wrong.
+std::optional<double> TopAt(const geometry::PolygonSet& xy, const geometry::Box2d& box, double x) {
+  constexpr double kScan = 5e-4;
+  for (double y = box.max.y(); y >= box.min.y(); y -= kScan) {
+    if (!xy.ContainsPoint({x, y})) continue;
+    double inside = y, outside = y + kScan;
+    while (outside - inside > 1e-6) {
+      const double mid = (inside + outside) / 2;
+      (xy.ContainsPoint({x, mid}) ? inside : outside) = mid;
+    }
+    return inside;
+  }
+  return std::nullopt;
+}
+
+/// `count` starts in `xy` at most kBand below its top (uniform in x over `xy`'s extent, then in
+/// the band), at orientations between traced samples.
+std::vector<Start> StartsBelowTheTop(const geometry::PolygonSet& xy, const ThetaInterval& slice, const BoxCapture& tracer,
+                                     int count, std::mt19937_64& rng) {
   const geometry::Box2d box = xy.Bounds();
   std::vector<Start> starts;
   while (static_cast<int>(starts.size()) < count) {
-    const Vec2 p(Uniform(rng, box.min.x(), box.max.x()), Uniform(rng, box.min.y(), box.max.y()));
-    if (!xy.ContainsPoint(p) || core.ContainsPoint(p)) continue;
-    starts.push_back({p.x(), p.y(), BetweenTracedSamples(slice, theta_step, rng)});
+    const double x = Uniform(rng, box.min.x(), box.max.x());
+    const std::optional<double> top = TopAt(xy, box, x);
+    if (!top) continue;
+    const double y = *top - Uniform(rng, 0, kBand);
+    if (!xy.ContainsPoint({x, y})) continue;  // the region was thinner than the band here
+    starts.push_back({x, y, BetweenTracedSamples(tracer, slice, x, rng)});
   }
   return starts;
 }
@@ -123,6 +153,9 @@ template <class RegionAt, class Kept>
 void SearchCase(const Case& c, const char* action, RegionAt region_at, const PusherProfile& profile, Kept kept,
                 std::mt19937_64& rng) {
   const PushParameterRanges ranges = PushParameterRanges::Defaults(kBox);
+  // The tracer the regions were built with (default options), to find each x's worst orientation.
+  const BoxCapture tracer(kBox, testing::BarrettLikeHand(), c.aperture, ranges, {},
+                          std::string(action) == "sweep" ? PushAction::kSweep : PushAction::kPushGrasp);
   const auto decided = region_at(c.distance);
   ASSERT_EQ(decided.certainty, CaptureCertainty::kTraced);
   ASSERT_TRUE(decided.tracing.has_value());
@@ -131,7 +164,6 @@ void SearchCase(const Case& c, const char* action, RegionAt region_at, const Pus
   const auto traced = region_at(c.distance + tracing.theta_margin);
   ASSERT_EQ(decided.region.slices().size(), 1u);
   ASSERT_EQ(traced.region.slices().size(), 1u);
-  const double theta_step = 2 * tracing.theta_spacing;
   const Slice& decided_slice = decided.region.slices()[0];
   const Slice& traced_slice = traced.region.slices()[0];
   ASSERT_FALSE(decided_slice.xy.IsEmpty());
@@ -140,14 +172,14 @@ void SearchCase(const Case& c, const char* action, RegionAt region_at, const Pus
 
   const int n = SamplesPerRegion();
   const Search for_decisions = SimulateStarts(
-      StartsNearBoundary(decided_slice.xy, decided_slice.theta, theta_step, n, rng), kBox, profile, ranges,
+      StartsBelowTheTop(decided_slice.xy, decided_slice.theta, tracer, n, rng), kBox, profile, ranges,
       c.distance, [&](const SimulationResult& r) { return kept(r, c.distance); });
   const Search as_traced = SimulateStarts(
-      StartsNearBoundary(traced_slice.xy, traced_slice.theta, theta_step, n, rng), kBox, profile, ranges,
+      StartsBelowTheTop(traced_slice.xy, traced_slice.theta, tracer, n, rng), kBox, profile, ranges,
       c.distance, [&](const SimulationResult& r) { return kept(r, c.distance); });
   std::cout << action << " a = " << c.aperture << ", d = " << c.distance << ", slice [" << decided_slice.theta.lo
             << ", " << decided_slice.theta.hi << "]: " << for_decisions.failures << " of " << for_decisions.starts
-            << " starts near the boundary fail (shrunk by " << tracing.theta_margin * 1e3 << " mm); as traced "
+            << " starts within 3 mm of the top fail (shrunk by " << tracing.theta_margin * 1e3 << " mm); as traced "
             << as_traced.failures << " of " << as_traced.starts << "\n";
   EXPECT_EQ(for_decisions.starts, n);
   EXPECT_EQ(for_decisions.failures, 0) << for_decisions.examples;
