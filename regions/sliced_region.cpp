@@ -6,6 +6,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "geometry/errors/contract.hpp"
+
 namespace pushgrasp::regions {
 
 namespace {
@@ -151,7 +153,7 @@ SlicedRegion SlicedRegion::Translated(const Vec2& offset) const {
 }
 
 std::vector<ThetaInterval> UniformSlicing(int slices, bool rotationally_symmetric) {
-  if (slices < 1) throw std::invalid_argument("UniformSlicing: slices must be >= 1");
+  PUSHGRASP_REQUIRE(slices >= 1, "UniformSlicing: slices must be >= 1, got " + std::to_string(slices));
   if (rotationally_symmetric) return {{-M_PI, M_PI}};
   std::vector<ThetaInterval> slicing;
   for (int i = 0; i < slices; ++i) {
@@ -163,7 +165,7 @@ std::vector<ThetaInterval> UniformSlicing(int slices, bool rotationally_symmetri
 }
 
 std::vector<ThetaInterval> WrapToCircle(double lo, double hi) {
-  if (!(lo < hi)) throw std::invalid_argument("WrapToCircle: need lo < hi, got " + Format({lo, hi}));
+  PUSHGRASP_REQUIRE(lo < hi, "WrapToCircle: need lo < hi, got " + Format({lo, hi}));
   if (hi - lo >= 2 * M_PI) return {{-M_PI, M_PI}};
   const double turns = std::floor((lo + M_PI) / (2 * M_PI));
   lo -= turns * 2 * M_PI;

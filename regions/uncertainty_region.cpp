@@ -5,6 +5,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "geometry/errors/contract.hpp"
+
 namespace pushgrasp::regions {
 
 using mechanics::ObjectShape;
@@ -32,7 +34,7 @@ void Validate(const PoseGaussian& e, const UncertaintyOptions& o) {
   if (!(o.epsilon > 0 && o.epsilon < 1)) problem << "epsilon must be in (0, 1), got " << o.epsilon << "; ";
   if (o.slices < 1) problem << "slices must be >= 1, got " << o.slices << "; ";
   if (o.polygon_sides < 3) problem << "polygon_sides must be >= 3, got " << o.polygon_sides << "; ";
-  if (!problem.str().empty()) throw std::invalid_argument("UncertaintyRegionOuter: " + problem.str());
+  PUSHGRASP_REQUIRE(problem.str().empty(), "UncertaintyRegionOuter: " + problem.str());
 }
 
 /// Rounds a length up by a relative 1e-12: covers the rounding in k * sigma * scale.
@@ -41,10 +43,9 @@ double RoundUp(double v) { return v * (1 + 1e-12); }
 }  // namespace
 
 double MahalanobisRadius(double epsilon, int dof) {
-  if (!(epsilon > 0 && epsilon < 1) || dof < 1 || dof > 3) {
-    throw std::invalid_argument("MahalanobisRadius: need 0 < epsilon < 1 and dof in {1,2,3}, got epsilon=" +
-                                std::to_string(epsilon) + " dof=" + std::to_string(dof));
-  }
+  PUSHGRASP_REQUIRE(epsilon > 0 && epsilon < 1 && dof >= 1 && dof <= 3,
+                    "MahalanobisRadius: need 0 < epsilon < 1 and dof in {1,2,3}, got epsilon=" +
+                        std::to_string(epsilon) + " dof=" + std::to_string(dof));
   if (dof == 2) return std::sqrt(-2 * std::log(epsilon));
   double lo = 0, hi = 400;  // chi2 quantiles for epsilon >= 1e-80 lie below 400
   for (int i = 0; i < 200 && hi - lo > 1e-15 * hi; ++i) {

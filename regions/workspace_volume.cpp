@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "geometry/errors/contract.hpp"
+
 namespace pushgrasp::regions {
 
 namespace {
@@ -17,10 +19,9 @@ const HeightBand* Covering(const std::vector<HeightBand>& bands, double z0, doub
 }  // namespace
 
 WorkspaceVolume WorkspaceVolume::Prism(PolygonSet area, double z0, double z1) {
-  if (!(std::isfinite(z0) && std::isfinite(z1) && z0 < z1)) {
-    throw std::invalid_argument("WorkspaceVolume::Prism: need finite z0 < z1, got z0=" + std::to_string(z0) +
-                                " z1=" + std::to_string(z1));
-  }
+  PUSHGRASP_REQUIRE(std::isfinite(z0) && std::isfinite(z1) && z0 < z1,
+                    "WorkspaceVolume::Prism: need finite z0 < z1, got z0=" + std::to_string(z0) +
+                        " z1=" + std::to_string(z1));
   WorkspaceVolume v;
   if (!area.IsEmpty()) v.bands_.push_back({z0, z1, std::move(area)});
   return v;
