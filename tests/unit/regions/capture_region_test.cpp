@@ -133,8 +133,11 @@ TEST(CaptureRegionTest, ConcurrentBoxQueriesTraceEachSliceOnceAndAgreeWithSerial
   const PushParameterRanges ranges = PushParameterRanges::Defaults(box);
   // Coarse tracing: this tests sharing, not accuracy.
   auto coarse = std::make_shared<BoxCaptureOptions>();
-  coarse->theta_step = M_PI / 90;
-  coarse->x_resolution = 1e-3;
+  coarse->theta_step = M_PI / 36;
+  coarse->theta_resolution = M_PI / 72;
+  coarse->x_grid = 0.02;
+  coarse->x_resolution = 2e-3;
+  coarse->y_tolerance = 5e-3;
   CaptureOptions options;
   options.box = coarse;
   const std::vector<ThetaInterval> asked = {{0.01, 0.16}, {0.54, 0.68}};
