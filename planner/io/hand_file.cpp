@@ -7,6 +7,7 @@
 #include <utility>
 #include <vector>
 
+#include "geometry/errors/contract.hpp"
 #include "planner/io/internal/yaml_reader.hpp"
 
 namespace pushgrasp::planner {
@@ -147,9 +148,9 @@ mechanics::HandGeometry ParseHand(const std::string& text, const std::string& fi
   // The checks above are meant to cover Validate's; if they ever miss one, that is a bug here.
   try {
     hand.Validate();
-  } catch (const std::invalid_argument& e) {
+  } catch (const ContractViolation& e) {
     throw std::logic_error("ParseHand: '" + file_name + "' passed every check but HandGeometry::Validate() says: " +
-                           e.what());
+                           e.message());
   }
   return hand;
 }

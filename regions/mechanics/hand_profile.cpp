@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
 #include <string>
 
 #include "geometry/errors/contract.hpp"
@@ -19,9 +18,8 @@ void RequirePositive(const std::string& field, double value) {
 }  // namespace
 
 PusherProfile PusherProfile::Circle(double radius) {
-  if (!(std::isfinite(radius) && radius >= 0)) {
-    throw std::invalid_argument("pusher: radius must be finite and >= 0, got " + std::to_string(radius));
-  }
+  PUSHGRASP_REQUIRE(std::isfinite(radius) && radius >= 0,
+                    "pusher: radius must be finite and >= 0, got " + std::to_string(radius));
   PusherProfile profile;
   profile.parts.push_back({Vec2::Zero(), Vec2::Zero(), radius, RoundedSegment::Part::kPusher});
   return profile;
@@ -47,31 +45,25 @@ void HandGeometry::Validate() const {
   RequirePositive("finger_length", finger_length);
   RequirePositive("wrist_length", wrist_length);
   RequirePositive("pushing_height", pushing_height);
-  if (!(finger_length > 2 * finger_radius)) {
-    throw std::invalid_argument("hand: finger_length must exceed twice finger_radius");
-  }
-  if (apertures.empty()) throw std::invalid_argument("hand: apertures must not be empty");
+  PUSHGRASP_REQUIRE(finger_length > 2 * finger_radius, "hand: finger_length must exceed twice finger_radius");
+  PUSHGRASP_REQUIRE(!apertures.empty(), "hand: apertures must not be empty");
   for (std::size_t i = 0; i < apertures.size(); ++i) {
     const std::string field = "apertures[" + std::to_string(i) + "]";
     RequirePositive(field, apertures[i]);
-    if (i > 0 && !(apertures[i] > apertures[i - 1])) {
-      throw std::invalid_argument("hand: " + field + " must be greater than the aperture before it");
-    }
+    PUSHGRASP_REQUIRE(i == 0 || apertures[i] > apertures[i - 1],
+                      "hand: " + field + " must be greater than the aperture before it");
   }
-  if (!(apertures.front() > 2 * finger_radius)) {
-    throw std::invalid_argument("hand: apertures must exceed twice finger_radius (the fingers would overlap)");
-  }
-  if (!(apertures.back() / 2 + finger_radius <= palm_width / 2)) {
-    throw std::invalid_argument("hand: the largest aperture puts the fingers beyond the palm (need aperture/2 + "
-                                "finger_radius <= palm_width/2)");
-  }
+  PUSHGRASP_REQUIRE(apertures.front() > 2 * finger_radius,
+                    "hand: apertures must exceed twice finger_radius (the fingers would overlap)");
+  PUSHGRASP_REQUIRE(apertures.back() / 2 + finger_radius <= palm_width / 2,
+                    "hand: the largest aperture puts the fingers beyond the palm (need aperture/2 + finger_radius <= "
+                    "palm_width/2)");
 }
 
 PusherProfile HandGeometry::PushGraspProfile(double aperture) const {
-  if (!(std::isfinite(aperture) && aperture > 2 * finger_radius && aperture / 2 + finger_radius <= palm_width / 2)) {
-    throw std::invalid_argument("hand: aperture " + std::to_string(aperture) + " m is outside (2 finger_radius, " +
-                                "palm_width - 2 finger_radius]");
-  }
+  PUSHGRASP_REQUIRE(std::isfinite(aperture) && aperture > 2 * finger_radius && aperture / 2 + finger_radius <= palm_width / 2,
+                    "hand: aperture " + std::to_string(aperture) + " m is outside (2 finger_radius, " +
+                        "palm_width - 2 finger_radius]");
   using Part = RoundedSegment::Part;
   const double half = aperture / 2, axis_end = finger_length - finger_radius;
   PusherProfile profile;

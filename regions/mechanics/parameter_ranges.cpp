@@ -1,17 +1,12 @@
 #include "regions/mechanics/parameter_ranges.hpp"
 
 #include <cmath>
-#include <stdexcept>
 #include <string>
 
 #include "geometry/errors/contract.hpp"
 #include "regions/mechanics/pushing_model.hpp"
 
 namespace pushgrasp::mechanics {
-
-namespace {
-
-}  // namespace
 
 PushParameterRanges PushParameterRanges::Defaults(const ObjectShape& shape) {
   PushParameterRanges ranges;

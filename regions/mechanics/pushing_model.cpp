@@ -1,8 +1,9 @@
 #include "regions/mechanics/pushing_model.hpp"
 
 #include <cmath>
-#include <stdexcept>
 #include <string>
+
+#include "geometry/errors/contract.hpp"
 
 namespace pushgrasp::mechanics {
 
@@ -28,9 +29,7 @@ double LimitSurfaceC(const ObjectShape& shape, PressureModel model) {
 }
 
 LimitSurface::LimitSurface(double c) : c_(c) {
-  if (!(std::isfinite(c) && c > 0)) {
-    throw std::invalid_argument("LimitSurface: c must be finite and > 0, got " + std::to_string(c));
-  }
+  PUSHGRASP_REQUIRE(std::isfinite(c) && c > 0, "LimitSurface: c must be finite and > 0, got " + std::to_string(c));
 }
 
 Wrench LimitSurface::OnSurface(const Wrench& w) const {
