@@ -5,11 +5,11 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <limits>
 #include <stdexcept>
 #include <utility>
 #include <vector>
 
+#include "geometry/errors/contract.hpp"
 #include "planner/io/hand_file.hpp"
 #include "planner/io/internal/yaml_reader.hpp"
 
@@ -46,56 +46,7 @@ using yaml::Quoted;
 using yaml::ParseShape;
 using yaml::Reader;
 
-// Geometry of the start-pose check -----------------------------------------------------------
-
-double Cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
-
-double PointSegmentDistance(const Vec2& p, const Vec2& a, const Vec2& b) {
-  const Vec2 ab = b - a;
-  const double length2 = ab.squaredNorm();
-  const double t = length2 > 0 ? std::clamp((p - a).dot(ab) / length2, 0.0, 1.0) : 0.0;
-  return (p - (a + t * ab)).norm();
-}
-
-/// Euclidean distance between the segments [a, b] and [c, d] (0 when they cross or touch).
-double SegmentDistance(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
-  const double d1 = Cross(b - a, c - a), d2 = Cross(b - a, d - a);
-  const double d3 = Cross(d - c, a - c), d4 = Cross(d - c, b - c);
-  if (((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0))) return 0;
-  return std::min({PointSegmentDistance(a, c, d), PointSegmentDistance(b, c, d), PointSegmentDistance(c, a, b),
-                   PointSegmentDistance(d, a, b)});
-}
-
-/// Signed distance between a convex counter-clockwise polygon (one vertex: a point) and the
-/// segment [a, b]: the gap when they are apart, minus the penetration depth when they overlap.
-/// The depth is the least separating translation, which for convex sets lies along an edge
-/// normal of one of them.
-double SignedDistance(const std::vector<Vec2>& polygon, const Vec2& a, const Vec2& b) {
-  const std::size_t n = polygon.size();
-  if (n < 3) return PointSegmentDistance(polygon.front(), a, b);
-  std::vector<Vec2> axes;
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vec2 edge = polygon[(i + 1) % n] - polygon[i];
-    axes.emplace_back(Vec2(edge.y(), -edge.x()).normalized());
-  }
-  if ((b - a).norm() > 0) axes.emplace_back(Vec2(-(b - a).y(), (b - a).x()).normalized());
-  double separation = -std::numeric_limits<double>::infinity();
-  for (const Vec2& u : axes) {
-    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-    for (const Vec2& p : polygon) {
-      lo = std::min(lo, p.dot(u));
-      hi = std::max(hi, p.dot(u));
-    }
-    const double s_lo = std::min(a.dot(u), b.dot(u)), s_hi = std::max(a.dot(u), b.dot(u));
-    separation = std::max({separation, s_lo - hi, lo - s_hi});
-  }
-  if (separation <= 0) return separation;
-  double distance = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < n; ++i) {
-    distance = std::min(distance, SegmentDistance(polygon[i], polygon[(i + 1) % n], a, b));
-  }
-  return distance;
-}
+// The start-pose check ----------------------------------------------------------------------
 
 std::string PartName(const mechanics::RoundedSegment& part) {
   switch (part.part) {
@@ -406,22 +357,18 @@ OptionsEntry ParseOptions(Reader& reader, const std::optional<Field>& field) {
 }
 
 /// Reports a start pose where the object's footprint penetrates a pusher part by more than the
-/// contact tolerance (the simulator's own limit).
+/// contact tolerance (the simulator's own check, mechanics::StartPenetration).
 void CheckStartClear(Reader& reader, const Simulation& simulation, const Field& pose_field) {
-  const mechanics::RoundedPolygon footprint = mechanics::RoundedPolygon::Footprint(simulation.shape);
   const Pose2PO X_PO = simulation.X_PO();
-  std::vector<Vec2> core;
-  for (const Vec2& v_O : footprint.vertices) core.push_back(X_PO * v_O);
-  for (const mechanics::RoundedSegment& part : simulation.pusher.parts) {
-    const double gap = SignedDistance(core, part.a, part.b) - footprint.radius - part.radius;
-    if (gap < -simulation.options.contact_tolerance) {
-      reader.Error(pose_field, "at the start the object penetrates the pusher's " + PartName(part) + " by " +
-                                   FormatNumber(-gap) + " m (object at (" + FormatNumber(X_PO.x) + ", " +
-                                   FormatNumber(X_PO.y) + ", " + FormatNumber(X_PO.theta) +
-                                   ") in the pusher frame); move it or the motion's start");
-      return;
-    }
-  }
+  const std::optional<mechanics::PartPenetration> penetration =
+      mechanics::StartPenetration(mechanics::RoundedPolygon::Footprint(simulation.shape), {0, X_PO.x, X_PO.y, X_PO.theta},
+                                  simulation.pusher, simulation.options.contact_tolerance);
+  if (!penetration) return;
+  reader.Error(pose_field, "at the start the object penetrates the pusher's " +
+                               PartName(simulation.pusher.parts[penetration->part]) + " by " +
+                               FormatNumber(penetration->depth) + " m (object at (" + FormatNumber(X_PO.x) + ", " +
+                               FormatNumber(X_PO.y) + ", " + FormatNumber(X_PO.theta) +
+                               ") in the pusher frame); move it or the motion's start");
 }
 
 }  // namespace
@@ -492,9 +439,9 @@ Simulation ParseSimulation(const std::string& text, const std::string& file_name
     mechanics::RoundedPolygon::Footprint(simulation->shape).Validate();
     simulation->Parameters().Validate();
     simulation->options.Validate();
-  } catch (const std::invalid_argument& e) {
+  } catch (const ContractViolation& e) {
     throw std::logic_error("ParseSimulation: '" + file_name + "' passed every check but the simulator says: " +
-                           e.what());
+                           e.message());
   }
   return *simulation;
 }

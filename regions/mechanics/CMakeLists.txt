@@ -5,6 +5,8 @@ add_library(pushgrasp_mechanics
   object_shape.cpp
   pushing_model.cpp
   hand_profile.cpp
+  contact_geometry.cpp
+  quasi_static_solver.cpp
   push_simulator.cpp
   parameter_ranges.cpp
 )

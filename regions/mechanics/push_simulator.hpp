@@ -13,42 +13,24 @@
 /// over the contact modes (ellipsoidal limit surface, Coulomb friction), integrate it in SE(2)
 /// with the midpoint rule (exact exponential per stage), and project out penetration along the
 /// contact normals. Free travel (no contact) is skipped exactly (conservative advancement).
+///
+/// The footprint type is contact_geometry.hpp's, the twist solver quasi_static_solver.hpp's
+/// (both included here); this file holds the stepping.
 
-#include <array>
+#include <cstddef>
 #include <limits>
 #include <optional>
-#include <span>
 #include <string>
 #include <vector>
 
 #include "geometry/planar.hpp"
+#include "regions/mechanics/contact_geometry.hpp"
 #include "regions/mechanics/hand_profile.hpp"
 #include "regions/mechanics/object_shape.hpp"
 #include "regions/mechanics/pushing_model.hpp"
+#include "regions/mechanics/quasi_static_solver.hpp"
 
 namespace pushgrasp::mechanics {
-
-/// Most vertices of a simulated footprint polygon.
-inline constexpr int kMaxSimulatedVertices = 16;
-/// Most contacts the twist solver takes at once (after merging a line contact into its two
-/// ends); the case analysis costs up to 4^k small solves.
-inline constexpr int kMaxSimulatedContacts = 6;
-
-/// The footprint as the simulator sees it: the points within `radius` of a convex polygon given
-/// by its vertices in the object frame (counter-clockwise; a single vertex is a disk).
-struct RoundedPolygon {
-  std::vector<Vec2> vertices;
-  double radius = 0;
-
-  /// A box's rectangle (radius 0) or a cylinder's disk (one vertex at the origin, radius R).
-  static RoundedPolygon Footprint(const ObjectShape& shape);
-  /// Throws std::invalid_argument naming the problem unless there are 1 or 3..16 finite
-  /// vertices forming a strictly convex counter-clockwise polygon and radius is finite, >= 0
-  /// (> 0 for a single vertex).
-  void Validate() const;
-  /// True when the object-frame point p_O lies in the rounded polygon (boundary included).
-  bool Contains(const Vec2& p_O) const;
-};
 
 /// Physical parameters of a push.
 struct PushParameters {
@@ -137,8 +119,9 @@ struct SimulationResult {
 ///   travels within 0.02 mm of theirs for 95% of the pushes (push_simulator_test.cpp).
 /// - A face within contact_tolerance of flush counts as flush: a box funnelled onto the palm
 ///   ends up to about contact_tolerance / face length rad off exactly flush.
-/// Throws std::invalid_argument for invalid inputs, a pusher with no parts (or more than 64),
-/// or a start pose penetrating the pusher by more than contact_tolerance.
+/// Throws std::invalid_argument (ContractViolation) for invalid inputs, a pusher with no parts
+/// (or more than 64), or a start pose penetrating the pusher by more than contact_tolerance
+/// (StartPenetration).
 /// Cost: about 0.6 microseconds per fixed step in contact, 1 per adaptive step (no heap
 /// allocation in the step loop); free travel costs a few distance evaluations whatever its
 /// length.
@@ -149,25 +132,19 @@ SimulationResult SimulatePush(const RoundedPolygon& footprint, const SimulatedPo
 SimulationResult SimulatePush(const ObjectShape& shape, const SimulatedPose& start, const PusherProfile& pusher,
                               const PushParameters& params, const SimulationOptions& options = {});
 
-/// The quasi-static twist of one step.
-struct QuasiStaticSolution {
-  Twist twist;  ///< (vx, vy, omega) about the COF, object frame, per unit push travel
-  std::array<ContactMode, kMaxSimulatedContacts> modes{};  ///< modes[i] of contacts[i]
+/// A pusher part that an object penetrates.
+struct PartPenetration {
+  std::size_t part = 0;  ///< index into PusherProfile::parts
+  double depth = 0;      ///< how deep (m), > the tolerance
 };
 
-/// The object's twist when a rigid pusher moving with v_p (object frame) touches it at
-/// `contacts` (r from the COF, n unit from the pusher into the object): with M = diag(1, 1, c^2),
-/// M V = sum_i (lambda_n_i J_n_i + lambda_t_i J_t_i), normal velocity u_n_i >= 0 complementary
-/// to lambda_n_i >= 0, and Coulomb friction with coefficient mu (sliding along the friction-cone
-/// edge that opposes the slip). Exact case analysis: the first consistent mode assignment, in
-/// the order all contacts in their preferred mode (sticking; separating where v_p . n_i <= 0),
-/// then fewer contacts out of it, fewer of them separating (or sticking) first. Several
-/// assignments can be consistent (frictional indeterminacy); the order decides. std::nullopt
-/// when none is consistent (jammed). Throws std::invalid_argument for more than
-/// kMaxSimulatedContacts contacts. Modes follow PointPushResponse: kSlidingPlus is the edge
-/// f = n + mu t (the object slides along -t relative to the pusher).
-std::optional<QuasiStaticSolution> SolveQuasiStaticTwist(std::span<const PointContact> contacts,
-                                                         const Eigen::Vector2d& v_p, double mu,
-                                                         const LimitSurface& ls);
+/// The start check SimulatePush makes: the first part of `pusher` (in order) that `footprint`
+/// at `start` (pusher frame; travel ignored) penetrates by more than `tolerance`, or
+/// std::nullopt. A part's depth is the deepest of its feature pairs (contact normal gaps) and,
+/// for polygons, the cores' separating-axis overlap, plus both roundings. Throws
+/// std::invalid_argument (ContractViolation) for an invalid footprint or pusher, a non-finite
+/// pose or a negative tolerance. Cost: O(parts x vertices).
+std::optional<PartPenetration> StartPenetration(const RoundedPolygon& footprint, const SimulatedPose& start,
+                                                const PusherProfile& pusher, double tolerance);
 
 }  // namespace pushgrasp::mechanics

@@ -6,12 +6,15 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <random>
 #include <vector>
 
+#include "geometry/errors/contract.hpp"
 #include "regions/mechanics/parameter_ranges.hpp"
 #include "support/hand.hpp"
 
@@ -430,8 +433,9 @@ TEST(PushSimulatorInputs, BadParametersThrow) {
     try {
       call();
       ADD_FAILURE() << "no exception for " << field;
-    } catch (const std::invalid_argument& e) {
-      EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
+    } catch (const ContractViolation& e) {
+      // The message alone: what() also quotes the condition, which names the field anyway.
+      EXPECT_NE(e.message().find(field), std::string::npos) << e.what();
     }
   };
   throws_naming("mu", [&] { SimulatePush(can, start, hand, {-0.1, 0.022, {0, 0}}); });
@@ -468,6 +472,62 @@ TEST(PushSimulatorInputs, BadParametersThrow) {
   });
   const std::array<PointContact, kMaxSimulatedContacts + 1> many{};
   throws_naming("contacts", [&] { SolveQuasiStaticTwist(many, Eigen::Vector2d(0, 1), 0.3, LimitSurface(0.02)); });
+}
+
+TEST(StartPenetration, DiskDepthIsItsOverlapWithTheNearestCapsule) {
+  // Oracle: a disk of radius R overlaps a capsule of radius r by R + r - (the distance from its
+  // centre to the capsule's axis); the first part (in order) overlapped beyond the tolerance is
+  // reported.
+  const PusherProfile hand = TestHand().PushGraspProfile(0.16);
+  const double radius = 0.033, tolerance = 2e-5;
+  const RoundedPolygon can = RoundedPolygon::Footprint(ObjectShape::Cylinder(radius, 0.12));
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> x(-0.15, 0.15), y(-0.05, 0.12);
+  int penetrating = 0, clear = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const Vec2 p(x(rng), y(rng));
+    std::optional<PartPenetration> expected;
+    for (std::size_t j = 0; j < hand.parts.size() && !expected; ++j) {
+      const RoundedSegment& s = hand.parts[j];
+      const Vec2 ab = s.b - s.a;
+      const double t = std::clamp((p - s.a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+      const double depth = radius + s.radius - (p - (s.a + t * ab)).norm();
+      if (depth > tolerance) expected = PartPenetration{j, depth};
+    }
+    const std::optional<PartPenetration> got = StartPenetration(can, {0, p.x(), p.y(), 0.3}, hand, tolerance);
+    ASSERT_EQ(got.has_value(), expected.has_value()) << p.transpose();
+    if (!got) {
+      ++clear;
+      continue;
+    }
+    ++penetrating;
+    EXPECT_EQ(got->part, expected->part) << p.transpose();
+    EXPECT_NEAR(got->depth, expected->depth, 1e-12) << p.transpose();
+  }
+  EXPECT_GT(penetrating, 200);
+  EXPECT_GT(clear, 200);
+}
+
+TEST(StartPenetration, IsWhatSimulatePushRefuses) {
+  const PusherProfile hand = TestHand().PushGraspProfile(0.16);
+  const ObjectShape box = ObjectShape::Box(0.1, 0.06, 0.1);
+  const RoundedPolygon footprint = RoundedPolygon::Footprint(box);
+  const PushParameters params{0.4, 0.03, {0, 0}};
+  // The box's corner 0.02 m behind the palm line at yaw 0.5: half its diagonal projection.
+  const SimulatedPose start{0, 0, 0.02, 0.5};
+  const std::optional<PartPenetration> penetration = StartPenetration(footprint, start, hand, 2e-5);
+  ASSERT_TRUE(penetration.has_value());
+  EXPECT_EQ(penetration->part, 0u);  // the palm
+  EXPECT_NEAR(penetration->depth, 0.05 * std::sin(0.5) + 0.03 * std::cos(0.5) - 0.02, 1e-12);
+  try {
+    SimulatePush(box, start, hand, params);
+    ADD_FAILURE() << "SimulatePush took a penetrating start";
+  } catch (const ContractViolation& e) {
+    EXPECT_NE(e.message().find("penetrates pusher.parts[0]"), std::string::npos) << e.message();
+  }
+  // Touching within the tolerance is clear.
+  EXPECT_FALSE(StartPenetration(footprint, {0, 0, 0.03 + 1e-5, 0}, hand, 2e-5).has_value());
+  EXPECT_TRUE(StartPenetration(footprint, {0, 0, 0.03 - 3e-5, 0}, hand, 2e-5).has_value());
 }
 
 }  // namespace
