@@ -237,6 +237,8 @@ bool InCaptureStrip(const Body& body, const Placed& placed, const PusherProfile&
   return lo - body.radius >= pusher.capture_x_lo - tolerance && hi + body.radius <= pusher.capture_x_hi + tolerance;
 }
 
+// Inputs ---------------------------------------------------------------------------------------
+
 void RequireFinite(const char* what, double value) {
   PUSHGRASP_REQUIRE(std::isfinite(value), std::string("SimulatePush: ") + what + " must be finite, got " + Show(value));
 }
@@ -251,6 +253,8 @@ std::optional<PartPenetration> FirstPenetration(const Body& body, std::span<cons
   }
   return std::nullopt;
 }
+
+// The stepping loop -------------------------------------------------------------------------
 
 /// One push from its start to its outcome: SimulatePush's stepping loop (Run) and the state it
 /// carries from step to step. Each method does one job of a step; those that can end the push
