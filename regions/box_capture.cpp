@@ -161,11 +161,17 @@ double BoxCapture::CaptureLine(double x, double theta) const {
 BoxCapture::SliceLine BoxCapture::WorstOverSlice(double x, const ThetaInterval& theta) const {
   // Both ends and the middle of each theta cell, and the halves again wherever the middle dips
   // below its ends by more than half the y tolerance (a T smooth in theta between samples is
-  // then caught by its ends), down to the theta resolution.
+  // then caught by its ends) or, within the y tolerance of the lowest T so far, neighbouring
+  // samples differ by more than the y tolerance (a steep stretch next to the minimum, where a
+  // kink of T can hide: the counterexample search found 0.1-0.4 mm dips there), down to the
+  // theta resolution.
   SliceLine result;
+  double lowest = INFINITY;
   auto at = [&](double theta_k) {
     ++result.lines;
-    return CaptureLine(x, theta_k);
+    const double t = CaptureLine(x, theta_k);
+    lowest = std::min(lowest, t);
+    return t;
   };
   std::function<double(double, double, double, double)> worst_between = [&](double lo, double hi, double t_lo,
                                                                            double t_hi) {
@@ -173,7 +179,10 @@ BoxCapture::SliceLine BoxCapture::WorstOverSlice(double x, const ThetaInterval& 
     if (ends == kNever) return kNever;
     const double mid = (lo + hi) / 2, t_mid = at(mid);
     if (t_mid == kNever) return kNever;
-    if (t_mid >= ends - options_.y_tolerance / 2 || hi - lo <= options_.theta_resolution) {
+    const bool dips = t_mid < ends - options_.y_tolerance / 2;
+    const bool steep = std::min(ends, t_mid) <= lowest + options_.y_tolerance &&
+                       std::max(std::abs(t_lo - t_mid), std::abs(t_mid - t_hi)) > options_.y_tolerance;
+    if (!(dips || steep) || hi - lo <= options_.theta_resolution) {
       return std::min(ends, t_mid);
     }
     return std::min(worst_between(lo, mid, t_lo, t_mid), worst_between(mid, hi, t_mid, t_hi));

@@ -64,7 +64,7 @@ using mechanics::SimulationOptions;
 
 struct BoxCaptureOptions {
   double theta_step = M_PI / 360;        ///< uniform theta samples per slice at this spacing (rad)
-  double theta_resolution = M_PI / 1440;  ///< theta bisection stops at this spacing (rad)
+  double theta_resolution = M_PI / 5760;  ///< theta bisection stops at this spacing (rad)
   double x_grid = 0.01;           ///< initial spacing of lateral samples (m)
   double x_resolution = 1e-4;     ///< bisection stops at this spacing (m)
   double y_tolerance = 1e-3;      ///< bisect while neighbouring T differ by more (m)
