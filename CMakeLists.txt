@@ -19,7 +19,14 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 # Contract violations name their source file relative to the repository (geometry/errors/contract.hpp).
+# ccache with CCACHE_BASEDIR passes sources relative to the build directory ("../robot/arm.cpp"),
+# so that prefix is mapped too.
+file(RELATIVE_PATH PUSHGRASP_SOURCE_FROM_BUILD ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+string(REGEX REPLACE "/$" "" PUSHGRASP_SOURCE_FROM_BUILD "${PUSHGRASP_SOURCE_FROM_BUILD}")
 add_compile_options(-fmacro-prefix-map=${PROJECT_SOURCE_DIR}/=)
+if(PUSHGRASP_SOURCE_FROM_BUILD)
+  add_compile_options(-fmacro-prefix-map=${PUSHGRASP_SOURCE_FROM_BUILD}/=)
+endif()
 
 # Dependencies (Debian packages; scripts/install-deps.sh installs them) ------------------------
 set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
