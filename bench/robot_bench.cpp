@@ -89,7 +89,7 @@ int main(int argc, char** argv) {
     const auto t0 = Clock::now();
     const IkResult r = SolveIk(chain, target, Eigen::VectorXd::Zero(7));
     ik_ms.push_back(1e3 * Seconds(t0));
-    ik_solved += r.success;
+    ik_solved += r.Succeeded();
     ik_attempts += r.attempts;
   }
 
@@ -102,7 +102,7 @@ int main(int argc, char** argv) {
     const auto t0 = Clock::now();
     const CartesianPath p = StraightLinePath(chain, q, chain.ToolPose(q).linear().col(2), 0.2);
     push_ms.push_back(1e3 * Seconds(t0));
-    push_ok += p.success;
+    push_ok += p.Succeeded();
   }
 
   // GoTo into the shelf: from a folded start to hand poses between the cans, found by IK.
@@ -131,15 +131,15 @@ int main(int argc, char** argv) {
     IkOptions ik;
     ik.seed = static_cast<std::uint64_t>(g + 1);
     const IkResult r = SolveIk(chain, target, request.start, ik);
-    if (!r.success || !request.valid(r.q)) continue;
+    if (!r.Succeeded() || !request.valid(r.q)) continue;
     request.goal = r.q;
     ++goal_cases;
     options.seed = static_cast<std::uint64_t>(g + 1);
     const auto t0 = Clock::now();
     const GoToResult result = PlanGoTo(request, options);
     goto_ms.push_back(1e3 * Seconds(t0));
-    if (result.Solved() && TrajectoryPenetrations(arm, world, result.path, max_motion).Free()) ++goto_solved;
-    goto_planned += result.Solved() && result.message != "straight motion";
+    if (result.Succeeded() && TrajectoryPenetrations(arm, world, result.path, max_motion).Free()) ++goto_solved;
+    goto_planned += result.Succeeded() && result.planned;
   }
 
   std::printf("robot_bench (%s)\n", quick ? "quick" : "full");

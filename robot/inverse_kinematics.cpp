@@ -6,8 +6,11 @@
 #include <stdexcept>
 
 #include "geometry/errors/contract.hpp"
+#include "robot/internal/text.hpp"
 
 namespace pushgrasp::robot {
+
+using internal::Printf;
 
 namespace {
 
@@ -27,6 +30,30 @@ Eigen::VectorXd Clamped(const KinematicChain& chain, const Eigen::VectorXd& q) {
 }
 
 }  // namespace
+
+std::string ToString(IkStatus status) {
+  switch (status) {
+    case IkStatus::kSucceeded:
+      return "succeeded";
+    case IkStatus::kNotConverged:
+      return "not converged";
+  }
+  return "unknown";
+}
+
+std::string ToString(CartesianPathStatus status) {
+  switch (status) {
+    case CartesianPathStatus::kSucceeded:
+      return "succeeded";
+    case CartesianPathStatus::kNoIk:
+      return "no IK";
+    case CartesianPathStatus::kJointJump:
+      return "joint jump";
+    case CartesianPathStatus::kLeftTheSegment:
+      return "left the segment";
+  }
+  return "unknown";
+}
 
 void IkOptions::Validate() const {
   PUSHGRASP_REQUIRE(Positive(position_tolerance), "ik: position_tolerance must be > 0");
@@ -81,7 +108,6 @@ IkResult SolveIk(const KinematicChain& chain, const Eigen::Isometry3d& target, c
         best.q = q;
         best.position_error = position;
         best.orientation_error = orientation;
-        best.success = true;
         best.attempts = attempt + 1;
         return best;
       }
@@ -120,6 +146,11 @@ IkResult SolveIk(const KinematicChain& chain, const Eigen::Isometry3d& target, c
     }
   }
   best.attempts = options.restarts + 1;
+  best.Fail(IkStatus::kNotConverged,
+            Printf("no configuration within %.3g mm and %.3g mrad of the target after %d attempts (%d iterations): "
+                   "the closest is %.3g mm and %.3g mrad off",
+                   1e3 * options.position_tolerance, 1e3 * options.orientation_tolerance, best.attempts,
+                   best.iterations, 1e3 * best.position_error, 1e3 * best.orientation_error));
   return best;
 }
 
@@ -145,14 +176,18 @@ CartesianPath StraightLinePath(const KinematicChain& chain, const Eigen::VectorX
     target.translation() += distance * k / segments * u;
     const Eigen::VectorXd& previous = path.waypoints.back();
     const IkResult ik = SolveIk(chain, target, previous, options.ik);
-    const std::string where = "waypoint " + std::to_string(k) + " of " + std::to_string(segments);
-    if (!ik.success) {
-      path.failure = where + ": no IK solution near the previous waypoint (" +
-                     std::to_string(ik.position_error * 1e3) + " mm off)";
+    const std::string where = Printf("waypoint %d of %d (%.4g m along): ", k, segments, distance * k / segments);
+    if (!ik.Succeeded()) {
+      path.Fail(CartesianPathStatus::kNoIk, where + "no IK solution near the previous waypoint: " + ik.reason);
       return path;
     }
-    if ((ik.q - previous).cwiseAbs().maxCoeff() > options.max_joint_step) {
-      path.failure = where + ": a joint would jump by more than " + std::to_string(options.max_joint_step);
+    Eigen::Index jumping = 0;
+    const double jump = (ik.q - previous).cwiseAbs().maxCoeff(&jumping);
+    if (jump > options.max_joint_step) {
+      path.Fail(CartesianPathStatus::kJointJump,
+                where + Printf("joint %s would move %.3g from the previous waypoint (at most %.3g)",
+                               chain.JointNames()[static_cast<std::size_t>(jumping)].c_str(), jump,
+                               options.max_joint_step));
       return path;
     }
     for (int c = 0; c <= options.checks_between + 1; ++c) {
@@ -161,13 +196,15 @@ CartesianPath StraightLinePath(const KinematicChain& chain, const Eigen::VectorX
       path.max_deviation = std::max(path.max_deviation, off);
       path.max_turn = std::max(path.max_turn, turn);
       if (off > options.tolerance || turn > options.tolerance) {
-        path.failure = where + ": the hand leaves the segment between waypoints";
+        path.Fail(CartesianPathStatus::kLeftTheSegment,
+                  where + Printf("the hand leaves the segment between waypoints: %.3g mm from it and turned by "
+                                 "%.3g mrad at %.0f%% of the step (tolerance %.3g mm, %.3g mrad)",
+                                 1e3 * off, 1e3 * turn, 100 * t, 1e3 * options.tolerance, 1e3 * options.tolerance));
         return path;
       }
     }
     path.waypoints.push_back(ik.q);
   }
-  path.success = true;
   return path;
 }
 

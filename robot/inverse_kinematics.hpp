@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "geometry/errors/outcome.hpp"
 #include "robot/kinematics.hpp"
 
 namespace pushgrasp::robot {
@@ -28,8 +29,18 @@ struct IkOptions {
   void Validate() const;
 };
 
-struct IkResult {
-  bool success = false;
+/// How SolveIk ended.
+enum class IkStatus {
+  kSucceeded,
+  kNotConverged,  ///< no attempt reached the tolerances within max_iterations
+};
+
+/// "succeeded" or "not converged".
+std::string ToString(IkStatus status);
+
+/// On failure, `reason` gives the tolerances, the attempts and iterations used and how far the
+/// best configuration is from the target.
+struct IkResult : Outcome<IkStatus> {
   Eigen::VectorXd q;              ///< the best configuration found (within the limits)
   double position_error = 0;     ///< m, at q
   double orientation_error = 0;  ///< rad, at q
@@ -55,12 +66,24 @@ struct CartesianPathOptions {
   void Validate() const;
 };
 
-struct CartesianPath {
-  bool success = false;
+/// What stopped a straight Cartesian path.
+enum class CartesianPathStatus {
+  kSucceeded,
+  kNoIk,             ///< IK found no configuration for a waypoint near the previous one
+  kJointJump,        ///< a joint would move more than max_joint_step between waypoints
+  kLeftTheSegment,   ///< an interpolated configuration takes the hand beyond the tolerance
+};
+
+/// "succeeded", "no IK", "joint jump" or "left the segment".
+std::string ToString(CartesianPathStatus status);
+
+/// On failure, `reason` names the waypoint ("waypoint 3 of 20 (0.015 m along): ...") and the
+/// numbers that stopped it (how far IK stayed off, which joint jumped by how much, how far the
+/// hand left the segment).
+struct CartesianPath : Outcome<CartesianPathStatus> {
   std::vector<Eigen::VectorXd> waypoints;  ///< from q_start; on failure, up to the last good one
   double max_deviation = 0;   ///< m: the largest distance of a checked hand position from the segment
   double max_turn = 0;        ///< rad: the largest hand rotation away from the start orientation
-  std::string failure;        ///< why it stopped, if it did
 };
 
 /// A joint path whose hand moves from ToolPose(q_start) along `direction` (base frame; any

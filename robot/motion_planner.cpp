@@ -18,13 +18,23 @@
 #include <stdexcept>
 
 #include "geometry/errors/contract.hpp"
+#include "robot/internal/text.hpp"
 
 namespace pushgrasp::robot {
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
+using internal::Printf;
+
 namespace {
+
+/// "(0.1, -0.25, 2)": a configuration in a failure reason.
+std::string ToText(const Eigen::VectorXd& q) {
+  std::string text = "(";
+  for (Eigen::Index k = 0; k < q.size(); ++k) text += Printf(k == 0 ? "%.6g" : ", %.6g", q[k]);
+  return text + ")";
+}
 
 /// OMPL's global generator is seeded once, before the first planner exists; our own sampler
 /// and neighbour search make each plan independent of it anyway.
@@ -94,16 +104,18 @@ void GoToOptions::Validate() const {
   PUSHGRASP_REQUIRE(std::isfinite(start_escape_radius) && start_escape_radius >= 0, "goto: start_escape_radius must be >= 0");
 }
 
-std::string ToString(GoToResult::Status status) {
+std::string ToString(GoToStatus status) {
   switch (status) {
-    case GoToResult::Status::kSolved:
-      return "solved";
-    case GoToResult::Status::kInvalidStart:
+    case GoToStatus::kSucceeded:
+      return "succeeded";
+    case GoToStatus::kInvalidStart:
       return "invalid start";
-    case GoToResult::Status::kInvalidGoal:
+    case GoToStatus::kInvalidGoal:
       return "invalid goal";
-    case GoToResult::Status::kNoPath:
+    case GoToStatus::kNoPath:
       return "no path";
+    case GoToStatus::kTimedOut:
+      return "timed out";
   }
   return "unknown";
 }
@@ -130,9 +142,8 @@ GoToResult PlanGoTo(const GoToRequest& request, const GoToOptions& options) {
   PUSHGRASP_REQUIRE(static_cast<bool>(request.valid), "goto: a validity function is needed");
   const auto t0 = std::chrono::steady_clock::now();
   GoToResult result;
-  auto finish = [&](GoToResult::Status status, std::string message) {
-    result.status = status;
-    result.message = std::move(message);
+  auto finish = [&](GoToStatus status, std::string reason) {
+    if (status != GoToStatus::kSucceeded) result.Fail(status, std::move(reason));
     result.planning_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return result;
   };
@@ -141,7 +152,8 @@ GoToResult PlanGoTo(const GoToRequest& request, const GoToOptions& options) {
   bool escape = false;
   if (!request.valid(request.start)) {
     if (!request.valid_near_start || !request.valid_near_start(request.start)) {
-      return finish(GoToResult::Status::kInvalidStart, "the start configuration is in collision");
+      return finish(GoToStatus::kInvalidStart, "the start configuration " + ToText(request.start) + " is in collision" +
+                                                   (request.valid_near_start ? ", also when contacts are ignored" : ""));
     }
     escape = true;
   }
@@ -150,10 +162,12 @@ GoToResult PlanGoTo(const GoToRequest& request, const GoToOptions& options) {
     if (escape && (q - request.start).norm() <= options.start_escape_radius) return request.valid_near_start(q);
     return request.valid(q);
   };
-  if (!valid(request.goal)) return finish(GoToResult::Status::kInvalidGoal, "the goal configuration is in collision");
+  if (!valid(request.goal)) {
+    return finish(GoToStatus::kInvalidGoal, "the goal configuration " + ToText(request.goal) + " is in collision");
+  }
   if (MotionIsValid(request.start, request.goal, valid, options.resolution)) {
     result.path = {request.start, request.goal};
-    return finish(GoToResult::Status::kSolved, "straight motion");
+    return finish(GoToStatus::kSucceeded, "");
   }
 
   PrepareOmpl();
@@ -182,14 +196,23 @@ GoToResult PlanGoTo(const GoToRequest& request, const GoToOptions& options) {
   if (options.range > 0) planner->setRange(options.range);
   setup.setPlanner(planner);
   const ob::PlannerStatus status = setup.solve(options.time_limit);
+  if (status == ob::PlannerStatus::TIMEOUT) {
+    return finish(GoToStatus::kTimedOut,
+                  Printf("RRT-Connect's start tree did not grow within the time limit of %.3g s (%d states checked)",
+                         options.time_limit, result.states_checked));
+  }
   if (status != ob::PlannerStatus::EXACT_SOLUTION) {
-    return finish(GoToResult::Status::kNoPath, "no exact path within " + std::to_string(options.time_limit) + " s (" +
-                                                   status.asString() + ")");
+    const double closest = setup.getProblemDefinition()->getSolutionDifference();
+    return finish(GoToStatus::kNoPath,
+                  Printf("RRT-Connect found no exact path within %.3g s (%d states checked, OMPL: %s)", options.time_limit,
+                         result.states_checked, status.asString().c_str()) +
+                      (closest >= 0 ? Printf("; its start tree came within %.3g rad of the goal", closest) : ""));
   }
   const og::PathGeometric& found = setup.getSolutionPath();
   for (std::size_t k = 0; k < found.getStateCount(); ++k) result.path.push_back(ToVector(found.getState(k), n));
   if (options.simplify) result.path = Shortcut(result.path, valid, options.resolution);
-  return finish(GoToResult::Status::kSolved, "RRT-Connect");
+  result.planned = true;
+  return finish(GoToStatus::kSucceeded, "");
 }
 
 Eigen::VectorXd LeverArms(const RobotModel& model, const KinematicChain& chain) {

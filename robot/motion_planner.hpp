@@ -23,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "geometry/errors/outcome.hpp"
 #include "robot/kinematics.hpp"
 
 namespace pushgrasp::robot {
@@ -46,18 +47,29 @@ struct GoToRequest {
   StateValidity valid_near_start;  ///< optional: for a start in contact
 };
 
-struct GoToResult {
-  enum class Status { kSolved, kInvalidStart, kInvalidGoal, kNoPath };
-  Status status = Status::kNoPath;
-  std::vector<Eigen::VectorXd> path;  ///< start ... goal, every segment valid at `resolution`
-  double planning_seconds = 0;
-  int states_checked = 0;
-  std::string message;
-  bool Solved() const { return status == Status::kSolved; }
+/// How a GoTo ended. RRT-Connect cannot prove that no path exists, so both failures of the search
+/// mean the time limit passed; they differ in whether the search got anywhere.
+enum class GoToStatus {
+  kSucceeded,
+  kInvalidStart,  ///< the start is in collision (and valid_near_start, if given, refuses it too)
+  kInvalidGoal,   ///< the goal is in collision
+  kNoPath,        ///< the search explored until the time limit without reaching the goal
+                  ///< (OMPL: an approximate solution); e.g. an enclosed goal
+  kTimedOut,      ///< the time limit passed before the start tree grew at all (OMPL: TIMEOUT):
+                  ///< too short a limit for the problem, or a start boxed in
 };
 
-/// "solved", "invalid start", "invalid goal" or "no path".
-std::string ToString(GoToResult::Status status);
+/// "succeeded", "invalid start", "invalid goal", "no path" or "timed out".
+std::string ToString(GoToStatus status);
+
+/// On failure, `reason` says what stopped it, with the configuration in collision or the time
+/// limit, the states checked and (for kNoPath) how close the search came to the goal.
+struct GoToResult : Outcome<GoToStatus> {
+  std::vector<Eigen::VectorXd> path;  ///< start ... goal, every segment valid at `resolution`
+  bool planned = false;               ///< RRT-Connect found the path (false: the straight motion was valid)
+  double planning_seconds = 0;
+  int states_checked = 0;
+};
 
 /// Plans a GoTo. Throws std::invalid_argument for sizes that disagree, infinite limits, a start
 /// or goal outside them, or bad options.

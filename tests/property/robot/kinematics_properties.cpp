@@ -32,7 +32,7 @@ RC_GTEST_PROP(Kinematics, IkOfAReachablePoseReachesIt, ()) {
   IkOptions options;
   options.seed = *rc::gen::inRange<std::uint64_t>(1, 1000);
   const IkResult ik = SolveIk(Wam(), target, Eigen::VectorXd::Zero(7), options);
-  RC_ASSERT(ik.success);
+  RC_ASSERT(ik.Succeeded());
   RC_ASSERT(Wam().WithinLimits(ik.q));
   const Eigen::Isometry3d reached = Wam().ToolPose(ik.q);
   RC_ASSERT((reached.translation() - target.translation()).norm() <= options.position_tolerance);

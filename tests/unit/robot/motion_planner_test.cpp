@@ -1,6 +1,7 @@
 // GoTo (OMPL RRT-Connect in joint space) on joint-space obstacles with known answers: a path
-// around a wall, failure (not an approximate path) for an enclosed goal, determinism for a fixed
-// seed, a start in contact, and the motion-check resolution derived from link geometry.
+// around a wall, failure (not an approximate path) for an enclosed goal, a time-out told from it,
+// determinism for a fixed seed, a start in contact, and the motion-check resolution derived from
+// link geometry.
 
 #include <gtest/gtest.h>
 
@@ -26,7 +27,7 @@ GoToRequest AroundTheWall() {
 }
 
 void ExpectValidPath(const GoToResult& result, const GoToRequest& request, double resolution) {
-  ASSERT_TRUE(result.Solved()) << result.message;
+  ASSERT_TRUE(result.Succeeded()) << result.reason;
   ASSERT_GE(result.path.size(), 2u);
   EXPECT_EQ(result.path.front(), request.start);
   EXPECT_EQ(result.path.back(), request.goal);
@@ -49,7 +50,8 @@ TEST(GoToTest, StraightMotionNeedsNoPlanner) {
   GoToRequest request = AroundTheWall();
   request.goal = Eigen::Vector3d(-1, 1.5, 0);
   const GoToResult result = PlanGoTo(request);
-  ASSERT_TRUE(result.Solved());
+  ASSERT_TRUE(result.Succeeded());
+  EXPECT_FALSE(result.planned);
   EXPECT_EQ(result.path.size(), 2u);
 }
 
@@ -63,17 +65,42 @@ TEST(GoToTest, AnEnclosedGoalIsAFailureNotAnApproximatePath) {
   GoToOptions options;
   options.time_limit = 0.3;
   const GoToResult result = PlanGoTo(request, options);
-  EXPECT_EQ(result.status, GoToResult::Status::kNoPath) << result.message;
+  EXPECT_EQ(result.status, GoToStatus::kNoPath) << result.reason;
+  EXPECT_EQ(ToString(result.status), "no path");
+  EXPECT_NE(result.reason.find("no exact path within 0.3 s"), std::string::npos) << result.reason;
+  EXPECT_NE(result.reason.find("came within"), std::string::npos) << result.reason;
   EXPECT_TRUE(result.path.empty());
+}
+
+TEST(GoToTest, ATimeLimitTooShortToSearchIsATimeOutNotNoPath) {
+  // Around the wall needs RRT-Connect (the straight motion crosses it); a microsecond is not
+  // enough for its start tree to grow at all.
+  const GoToRequest request = AroundTheWall();
+  GoToOptions options;
+  options.time_limit = 1e-6;
+  const GoToResult result = PlanGoTo(request, options);
+  EXPECT_EQ(result.status, GoToStatus::kTimedOut) << result.reason;
+  EXPECT_EQ(ToString(result.status), "timed out");
+  EXPECT_NE(result.reason.find("time limit of 1e-06 s"), std::string::npos) << result.reason;
+  EXPECT_TRUE(result.path.empty());
+  // The same problem with time enough is solved, by the planner.
+  const GoToResult solved = PlanGoTo(request);
+  ASSERT_TRUE(solved.Succeeded()) << solved.reason;
+  EXPECT_TRUE(solved.planned);
+  EXPECT_TRUE(solved.reason.empty());
 }
 
 TEST(GoToTest, InvalidGoalOrStartIsReported) {
   GoToRequest request = AroundTheWall();
   request.goal = Eigen::Vector3d(0, 0, 0);
-  EXPECT_EQ(PlanGoTo(request).status, GoToResult::Status::kInvalidGoal);
+  const GoToResult goal = PlanGoTo(request);
+  EXPECT_EQ(goal.status, GoToStatus::kInvalidGoal);
+  EXPECT_EQ(goal.reason, "the goal configuration (0, 0, 0) is in collision");
   request = AroundTheWall();
   request.start = Eigen::Vector3d(0.05, 0, 0);
-  EXPECT_EQ(PlanGoTo(request).status, GoToResult::Status::kInvalidStart);
+  const GoToResult start = PlanGoTo(request);
+  EXPECT_EQ(start.status, GoToStatus::kInvalidStart);
+  EXPECT_EQ(start.reason, "the start configuration (0.05, 0, 0) is in collision");
   request.start = Eigen::Vector3d(3, 0, 0);
   EXPECT_THROW(PlanGoTo(request), std::invalid_argument);
 }
@@ -84,11 +111,11 @@ TEST(GoToTest, FixedSeedGivesTheSamePath) {
   options.simplify = false;
   options.seed = 7;
   const GoToResult a = PlanGoTo(request, options), b = PlanGoTo(request, options);
-  ASSERT_TRUE(a.Solved() && b.Solved());
+  ASSERT_TRUE(a.Succeeded() && b.Succeeded());
   EXPECT_EQ(a.path, b.path);
   options.seed = 8;
   const GoToResult c = PlanGoTo(request, options);
-  ASSERT_TRUE(c.Solved());
+  ASSERT_TRUE(c.Succeeded());
   EXPECT_NE(a.path, c.path);
 }
 
@@ -96,10 +123,10 @@ TEST(GoToTest, AStartInContactMayLeaveTheContactOnly) {
   GoToRequest request = AroundTheWall();
   // The start touches the wall (say, the end of a push); near it the contact is ignored.
   request.start = Eigen::Vector3d(-0.05, 0, 0);
-  EXPECT_EQ(PlanGoTo(request).status, GoToResult::Status::kInvalidStart);
+  EXPECT_EQ(PlanGoTo(request).status, GoToStatus::kInvalidStart);
   request.valid_near_start = [](const Eigen::VectorXd&) { return true; };
   const GoToResult result = PlanGoTo(request);
-  ASSERT_TRUE(result.Solved()) << result.message;
+  ASSERT_TRUE(result.Succeeded()) << result.reason;
   // Away from the start every state obeys the full check.
   for (std::size_t k = 0; k + 1 < result.path.size(); ++k) {
     const Eigen::VectorXd &a = result.path[k], &b = result.path[k + 1];

@@ -127,7 +127,7 @@ TEST(TrajectoryTest, GoToPlansTheArmAroundAWall) {
   options.resolution = CheckResolution(arm.Levers(), max_motion);
   ASSERT_FALSE(MotionIsValid(request.start, request.goal, request.valid, options.resolution));
   const GoToResult result = PlanGoTo(request, options);
-  ASSERT_TRUE(result.Solved()) << result.message;
+  ASSERT_TRUE(result.Succeeded()) << result.reason;
   EXPECT_EQ(result.path.front(), request.start);
   EXPECT_EQ(result.path.back(), request.goal);
   // Checked at least as densely by the trajectory check: nothing is touched on the way.

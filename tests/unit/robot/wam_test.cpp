@@ -87,7 +87,7 @@ TEST(WamTest, APushIsAStraightHandPathWithoutJumps) {
   // Push 20 cm along the palm normal (the grasp frame's z).
   const Eigen::Vector3d direction = chain.ToolPose(q).linear().col(2);
   const CartesianPath path = StraightLinePath(chain, q, direction, 0.2);
-  ASSERT_TRUE(path.success) << path.failure;
+  ASSERT_TRUE(path.Succeeded()) << path.reason;
   EXPECT_EQ(path.waypoints.size(), 41u);
   EXPECT_LE(path.max_deviation, 1e-3);
   EXPECT_LE(path.max_turn, 1e-3);
@@ -104,9 +104,57 @@ TEST(WamTest, AnUnreachablePushFailsAndSaysWhere) {
   const Eigen::VectorXd q = Eigen::VectorXd::Zero(7);
   // Straight up from the fully stretched arm: nothing is left to reach with.
   const CartesianPath path = StraightLinePath(chain, q, Eigen::Vector3d::UnitZ(), 0.1);
-  EXPECT_FALSE(path.success);
-  EXPECT_NE(path.failure.find("waypoint 1 of 20"), std::string::npos) << path.failure;
+  EXPECT_FALSE(path.Succeeded());
+  EXPECT_NE(path.reason.find("waypoint 1 of 20"), std::string::npos) << path.reason;
   EXPECT_EQ(path.waypoints.size(), 1u);
+  // The nearest IK solution folds the elbow: a jump, not a straight push.
+  EXPECT_EQ(path.status, CartesianPathStatus::kJointJump) << path.reason;
+  EXPECT_EQ(ToString(path.status), "joint jump");
+  EXPECT_NE(path.reason.find("would move"), std::string::npos) << path.reason;
+}
+
+TEST(WamTest, APushThatJumpsLeavesTheSegmentOrFindsNoIkSaysWhichAndByHowMuch) {
+  const KinematicChain chain(LoadWam(), "wam_base", "bhand_grasp_frame");
+  Eigen::VectorXd q(7);
+  q << 0.2, 0.9, 0.1, 1.6, 0.1, 0.6, 0.0;
+  const Eigen::Vector3d direction = chain.ToolPose(q).linear().col(2);
+  CartesianPathOptions jumpy;
+  jumpy.max_joint_step = 1e-6;  // every 5 mm step moves some joint by more
+  const CartesianPath jump = StraightLinePath(chain, q, direction, 0.2, jumpy);
+  EXPECT_EQ(jump.status, CartesianPathStatus::kJointJump) << jump.reason;
+  EXPECT_NE(jump.reason.find("waypoint 1 of 40"), std::string::npos) << jump.reason;
+  EXPECT_NE(jump.reason.find("(at most 1e-06)"), std::string::npos) << jump.reason;
+  EXPECT_EQ(jump.waypoints.size(), 1u);
+  CartesianPathOptions strict;
+  strict.tolerance = 1e-7;  // tighter than the IK's own tolerances
+  const CartesianPath left = StraightLinePath(chain, q, direction, 0.2, strict);
+  EXPECT_EQ(left.status, CartesianPathStatus::kLeftTheSegment) << left.reason;
+  EXPECT_NE(left.reason.find("the hand leaves the segment"), std::string::npos) << left.reason;
+  EXPECT_NE(left.reason.find("tolerance 0.0001 mm"), std::string::npos) << left.reason;
+  CartesianPathOptions starved;
+  starved.ik.position_tolerance = 1e-12;  // out of reach of one iteration from the previous waypoint
+  starved.ik.max_iterations = 1;
+  const CartesianPath no_ik = StraightLinePath(chain, q, direction, 0.2, starved);
+  EXPECT_EQ(no_ik.status, CartesianPathStatus::kNoIk) << no_ik.reason;
+  EXPECT_EQ(ToString(no_ik.status), "no IK");
+  EXPECT_NE(no_ik.reason.find("waypoint 1 of 40"), std::string::npos) << no_ik.reason;
+  EXPECT_NE(no_ik.reason.find("after 1 attempts (1 iterations)"), std::string::npos) << no_ik.reason;
+}
+
+TEST(WamTest, IkOfAnUnreachablePoseFailsWithTheClosestItGot) {
+  const KinematicChain chain(LoadWam(), "wam_base", "bhand_grasp_frame");
+  Eigen::Isometry3d target = Eigen::Isometry3d::Identity();
+  target.translation() = Eigen::Vector3d(3, 0, 0);  // the arm reaches about 1 m
+  IkOptions options;
+  options.restarts = 2;
+  const IkResult ik = SolveIk(chain, target, Eigen::VectorXd::Zero(7), options);
+  EXPECT_EQ(ik.status, IkStatus::kNotConverged);
+  EXPECT_EQ(ToString(ik.status), "not converged");
+  EXPECT_EQ(ik.attempts, 3);
+  EXPECT_GT(ik.position_error, 1.0);
+  EXPECT_NE(ik.reason.find("after 3 attempts"), std::string::npos) << ik.reason;
+  EXPECT_NE(ik.reason.find("the closest is"), std::string::npos) << ik.reason;
+  EXPECT_TRUE(chain.WithinLimits(ik.q));
 }
 
 }  // namespace
