@@ -24,9 +24,9 @@
 
 #include "bench/bench_io.hpp"
 #include "geometry/mesh.hpp"
+#include "geometry/mesh_queries.hpp"
 #include "robot/arm.hpp"
 #include "robot/collision_world.hpp"
-#include "robot/triangle_tests.hpp"
 #include "robot/urdf_loader.hpp"
 
 namespace {
@@ -222,7 +222,7 @@ int Run(const RunConfig& config) {
       const TriangleMesh posed = w0.LinkMesh(l).Transformed(configurations[static_cast<std::size_t>(i)][static_cast<std::size_t>(l)]);
       const Eigen::AlignedBox3d box = posed.Bounds();
       for (std::size_t j = 0; j < body_meshes.size(); ++j) {
-        if (!box.intersects(body_boxes[j]) || !pushgrasp::robot::SolidsPenetrate(posed, *body_meshes[j])) continue;
+        if (!box.intersects(body_boxes[j]) || !pushgrasp::geometry::SolidsPenetrate(posed, *body_meshes[j])) continue;
         if (body_static[j]) {
           hit.static_hit = true;
         } else {

@@ -25,8 +25,8 @@ add_library(pushgrasp_robot
   inverse_kinematics.cpp # damped least squares, Cartesian paths
   arm.cpp                # the arm in the world: link poses, motion bounds
   trajectory_checks.cpp  # dense penetration checks and swept volumes of trajectories
-  triangle_tests.cpp     # exact-enough narrow phase and the brute-force oracle
-  collision_world.cpp    # Embree
+  internal/embree_scene.cpp  # Embree: device with error callback, BVHs over boxes (RAII)
+  collision_world.cpp    # the penetration query pipeline
   motion_planner.cpp     # OMPL RRT-Connect (GoTo)
 )
 add_library(pushgrasp::robot ALIAS pushgrasp_robot)

@@ -1,21 +1,36 @@
 #include "robot/collision_world.hpp"
 
-#include <embree3/rtcore.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <limits>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <utility>
 
-#include "robot/triangle_tests.hpp"
+#include "geometry/exact_predicates.hpp"
+#include "geometry/mesh_queries.hpp"
+#include "geometry/triangle_intersection.hpp"
+#include "robot/internal/aabb.hpp"
+#include "robot/internal/embree_scene.hpp"
 
 namespace pushgrasp::robot {
 namespace {
 
 using Eigen::Isometry3d;
+using geometry::ComponentRepresentatives;
+using geometry::Orient2d;
+using geometry::PointInSolid;
+using geometry::SolidsPenetrate;
+using geometry::Triangle;
+using geometry::TrianglesIntersect;
+using geometry::Vec3;
+using internal::Box;
+using internal::BoxTree;
+using internal::Contains;
+using internal::Intersection;
+using internal::Overlap;
+using internal::SquaredDistance;
 
 /// Culling bounds are widened by this times the scale of the coordinates involved (1 + the
 /// largest magnitude in metres): rounding errors of posing are ~1e-15 of it, and a linear part
@@ -24,61 +39,6 @@ using Eigen::Isometry3d;
 constexpr double kMargin = 1e-7;
 constexpr double kOrthonormalTolerance = 1e-9;
 
-/// A closed axis-aligned box.
-struct Box {
-  double lo[3];
-  double hi[3];
-};
-
-inline Box BoxOf(const Vec3& a, const Vec3& b, const Vec3& c) {
-  Box box;
-  for (int i = 0; i < 3; ++i) {
-    box.lo[i] = std::min({a[i], b[i], c[i]});
-    box.hi[i] = std::max({a[i], b[i], c[i]});
-  }
-  return box;
-}
-
-inline bool Overlap(const Box& a, const Box& b) {
-  return a.lo[0] <= b.hi[0] && b.lo[0] <= a.hi[0] && a.lo[1] <= b.hi[1] && b.lo[1] <= a.hi[1] &&
-         a.lo[2] <= b.hi[2] && b.lo[2] <= a.hi[2];
-}
-
-inline bool Contains(const Box& b, const Vec3& p) {
-  return b.lo[0] <= p[0] && p[0] <= b.hi[0] && b.lo[1] <= p[1] && p[1] <= b.hi[1] && b.lo[2] <= p[2] &&
-         p[2] <= b.hi[2];
-}
-
-inline Box Intersection(const Box& a, const Box& b) {
-  Box box;
-  for (int i = 0; i < 3; ++i) {
-    box.lo[i] = std::max(a.lo[i], b.lo[i]);
-    box.hi[i] = std::min(a.hi[i], b.hi[i]);
-  }
-  return box;
-}
-
-inline double SquaredDistance(const Box& b, const Vec3& p) {
-  double sum = 0.0;
-  for (int i = 0; i < 3; ++i) {
-    const double d = std::max({b.lo[i] - p[i], 0.0, p[i] - b.hi[i]});
-    sum += d * d;
-  }
-  return sum;
-}
-
-inline float RoundDown(double x) {
-  float f = static_cast<float>(x);
-  if (static_cast<double>(f) > x) f = std::nextafter(f, -std::numeric_limits<float>::infinity());
-  return f;
-}
-
-inline float RoundUp(double x) {
-  float f = static_cast<float>(x);
-  if (static_cast<double>(f) < x) f = std::nextafter(f, std::numeric_limits<float>::infinity());
-  return f;
-}
-
 std::string Num(double v) {
   std::ostringstream out;
   out.precision(17);
@@ -86,44 +46,24 @@ std::string Num(double v) {
   return out.str();
 }
 
-/// Embree user-geometry bounds: the triangle's exact box, rounded outward to floats.
-void TriangleBoxBounds(const RTCBoundsFunctionArguments* args) {
-  const Box& b = static_cast<const Box*>(args->geometryUserPtr)[args->primID];
-  args->bounds_o->lower_x = RoundDown(b.lo[0]);
-  args->bounds_o->lower_y = RoundDown(b.lo[1]);
-  args->bounds_o->lower_z = RoundDown(b.lo[2]);
-  args->bounds_o->upper_x = RoundUp(b.hi[0]);
-  args->bounds_o->upper_y = RoundUp(b.hi[1]);
-  args->bounds_o->upper_z = RoundUp(b.hi[2]);
-}
-
 /// A mesh with the data every query needs: per-triangle boxes, the overall box and the
-/// component representatives, and (when large) its Embree scene over the triangle boxes.
+/// component representatives, and (when large) its Embree BVH over the triangle boxes.
 struct CullingMesh {
   TriangleMesh mesh;
   std::vector<Box> triangle_boxes;
   Box box{};
   std::vector<int> representatives;
-  RTCScene scene = nullptr;
+  std::optional<BoxTree> tree;
 
   void Prepare() {
     triangle_boxes.clear();
     triangle_boxes.reserve(mesh.triangles.size());
     for (const Triangle& t : mesh.triangles) {
-      triangle_boxes.push_back(BoxOf(mesh.vertices[static_cast<std::size_t>(t[0])],
-                                     mesh.vertices[static_cast<std::size_t>(t[1])],
-                                     mesh.vertices[static_cast<std::size_t>(t[2])]));
+      triangle_boxes.push_back(internal::BoxOf(mesh.vertices[static_cast<std::size_t>(t[0])],
+                                               mesh.vertices[static_cast<std::size_t>(t[1])],
+                                               mesh.vertices[static_cast<std::size_t>(t[2])]));
     }
-    for (int i = 0; i < 3; ++i) {
-      box.lo[i] = std::numeric_limits<double>::infinity();
-      box.hi[i] = -std::numeric_limits<double>::infinity();
-    }
-    for (const Box& b : triangle_boxes) {
-      for (int i = 0; i < 3; ++i) {
-        box.lo[i] = std::min(box.lo[i], b.lo[i]);
-        box.hi[i] = std::max(box.hi[i], b.hi[i]);
-      }
-    }
+    box = internal::BoundingBox(triangle_boxes);
     representatives = ComponentRepresentatives(mesh);
   }
   int TriangleCount() const { return static_cast<int>(mesh.triangles.size()); }
@@ -289,77 +229,29 @@ inline void CollectLinkTriangle(const LinkQuery& q, int k) {
   if (Overlap(world_box, *q.region)) q.posed->scratch->link_candidates.emplace_back(k, world_box);
 }
 
-bool BodyPointQuery(RTCPointQueryFunctionArguments* args) {
-  const BodyQuery& q = *static_cast<const BodyQuery*>(args->userPtr);
-  const int k = static_cast<int>(args->primID);
+void VisitBodyTriangle(void* user, int k) {
+  const BodyQuery& q = *static_cast<const BodyQuery*>(user);
   if (Overlap(q.body->triangle_boxes[static_cast<std::size_t>(k)], *q.region)) q.out->push_back(k);
-  return false;
 }
 
-bool LinkPointQuery(RTCPointQueryFunctionArguments* args) {
-  CollectLinkTriangle(*static_cast<const LinkQuery*>(args->userPtr), static_cast<int>(args->primID));
-  return false;
-}
-
-/// rtcPointQuery with a sphere (centre, radius) widened for float rounding of the centre and of
-/// Embree's distance computations.
-void PointQuery(RTCScene scene, const Vec3& centre, double radius, RTCPointQueryFunction callback, void* user) {
-  RTCPointQuery query;
-  query.x = static_cast<float>(centre.x());
-  query.y = static_cast<float>(centre.y());
-  query.z = static_cast<float>(centre.z());
-  query.time = 0.0f;
-  query.radius = RoundUp(radius * (1.0 + 1e-5) + 1e-5 * centre.cwiseAbs().maxCoeff() + 1e-30);
-  RTCPointQueryContext context;
-  rtcInitPointQueryContext(&context);
-  rtcPointQuery(scene, &query, &context, callback, user);
-}
+void VisitLinkTriangle(void* user, int k) { CollectLinkTriangle(*static_cast<const LinkQuery*>(user), k); }
 
 }  // namespace
 
 struct CollisionWorld::Impl {
   Options options;
-  RTCDevice device = nullptr;
-  std::string embree_error;
+  internal::EmbreeDevice device;  // declared first: outlives the BVHs in bodies and links
   std::vector<Body> bodies;  // statics and objects in the order added
   std::vector<int> static_bodies, object_bodies;  // id -> index into bodies
   std::vector<Link> links;
   int link_vertices = 0;
   bool committed = false;
 
-  explicit Impl(Options o) : options(o) {
-    device = rtcNewDevice(nullptr);
-    if (device == nullptr) {
-      throw std::runtime_error("CollisionWorld: Embree could not create a device (error " +
-                               std::to_string(static_cast<int>(rtcGetDeviceError(nullptr))) + ")");
-    }
-    rtcSetDeviceErrorFunction(
-        device,
-        [](void* user, RTCError code, const char* message) {
-          auto& error = *static_cast<std::string*>(user);
-          if (error.empty()) error = "Embree error " + std::to_string(static_cast<int>(code)) + ": " + (message ? message : "");
-        },
-        &embree_error);
-  }
-  ~Impl() {
-    ReleaseScenes();
-    rtcReleaseDevice(device);
-  }
-  Impl(const Impl&) = delete;
-  Impl& operator=(const Impl&) = delete;
+  explicit Impl(Options o) : options(o) {}
 
   void ReleaseScenes() {
-    for (CullingMesh* m : AllMeshes()) {
-      if (m->scene != nullptr) rtcReleaseScene(m->scene);
-      m->scene = nullptr;
-    }
-  }
-
-  std::vector<CullingMesh*> AllMeshes() {
-    std::vector<CullingMesh*> all;
-    for (Body& b : bodies) all.push_back(&b);
-    for (Link& l : links) all.push_back(&l);
-    return all;
+    for (Body& b : bodies) b.tree.reset();
+    for (Link& l : links) l.tree.reset();
   }
 
   void Invalidate() {
@@ -391,27 +283,16 @@ struct CollisionWorld::Impl {
     return bodies.back().id;
   }
 
-  /// Builds the Embree scene of a mesh's triangle boxes (user geometry).
-  RTCScene BuildScene(const CullingMesh& m, const std::string& what) {
-    embree_error.clear();
-    RTCScene scene = rtcNewScene(device);
-    RTCGeometry geometry = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_USER);
-    void* boxes = const_cast<Box*>(m.triangle_boxes.data());
-    rtcSetGeometryUserPrimitiveCount(geometry, static_cast<unsigned int>(m.triangle_boxes.size()));
-    rtcSetGeometryUserData(geometry, boxes);
-    rtcSetGeometryBoundsFunction(geometry, &TriangleBoxBounds, boxes);
-    rtcCommitGeometry(geometry);
-    rtcAttachGeometry(scene, geometry);
-    rtcReleaseGeometry(geometry);
-    rtcCommitScene(scene);
-    if (!embree_error.empty()) {
-      rtcReleaseScene(scene);
-      throw std::runtime_error("CollisionWorld::Commit: " + embree_error + " while building the BVH of " + what +
-                               " (" + std::to_string(m.TriangleCount()) + " triangles, box [" + Num(m.box.lo[0]) +
-                               ", " + Num(m.box.hi[0]) + "] x [" + Num(m.box.lo[1]) + ", " + Num(m.box.hi[1]) +
-                               "] x [" + Num(m.box.lo[2]) + ", " + Num(m.box.hi[2]) + "])");
+  /// Builds the Embree BVH of a mesh's triangle boxes.
+  BoxTree BuildTree(const CullingMesh& m, const std::string& what) {
+    try {
+      return BoxTree(device, m.triangle_boxes);
+    } catch (const std::runtime_error& e) {
+      throw std::runtime_error("CollisionWorld::Commit: " + std::string(e.what()) + " while building the BVH of " +
+                               what + " (" + std::to_string(m.TriangleCount()) + " triangles, box [" +
+                               Num(m.box.lo[0]) + ", " + Num(m.box.hi[0]) + "] x [" + Num(m.box.lo[1]) + ", " +
+                               Num(m.box.hi[1]) + "] x [" + Num(m.box.lo[2]) + ", " + Num(m.box.hi[2]) + "])");
     }
-    return scene;
   }
 
   void Commit() {
@@ -420,7 +301,7 @@ struct CollisionWorld::Impl {
     for (Body& b : bodies) {
       b.Prepare();
       if (b.TriangleCount() > 0 && b.TriangleCount() >= options.embree_min_triangles) {
-        b.scene = BuildScene(b, (b.is_static ? "static body '" : "object '") + b.name + "'");
+        b.tree = BuildTree(b, (b.is_static ? "static body '" : "object '") + b.name + "'");
       }
     }
     for (std::size_t i = 0; i < links.size(); ++i) {
@@ -429,7 +310,7 @@ struct CollisionWorld::Impl {
       l.vertex_offset = link_vertices;
       link_vertices += static_cast<int>(l.mesh.vertices.size());
       if (l.TriangleCount() > 0 && l.TriangleCount() >= options.embree_min_triangles) {
-        l.scene = BuildScene(l, "link " + std::to_string(i));
+        l.tree = BuildTree(l, "link " + std::to_string(i));
       }
     }
     committed = true;
@@ -512,9 +393,9 @@ struct CollisionWorld::Impl {
     const Vec3& t_WL = posed.X_WL->translation();
     const double scale = 1.0 + std::max(t_WL.cwiseAbs().maxCoeff(), centre_W.cwiseAbs().maxCoeff()) + link.radius;
     const double radius = 0.5 * (hi - lo).norm() + kMargin * (scale + (hi - lo).norm());
-    if (body.scene != nullptr) {
+    if (body.tree) {
       BodyQuery query{&body, &region, &s.body_candidates};
-      PointQuery(body.scene, centre_W, radius, &BodyPointQuery, &query);
+      body.tree->VisitSphere(centre_W, radius, &VisitBodyTriangle, &query);
     } else {
       for (int k = 0; k < body.TriangleCount(); ++k) {
         if (Overlap(body.triangle_boxes[static_cast<std::size_t>(k)], region)) s.body_candidates.push_back(k);
@@ -523,8 +404,8 @@ struct CollisionWorld::Impl {
     if (!s.body_candidates.empty()) {
       s.link_candidates.clear();
       LinkQuery query{&posed, &region, posed.X_WL->linear().transpose() * (centre_W - t_WL), radius * radius};
-      if (link.scene != nullptr) {
-        PointQuery(link.scene, query.center_L, radius, &LinkPointQuery, &query);
+      if (link.tree) {
+        link.tree->VisitSphere(query.center_L, radius, &VisitLinkTriangle, &query);
       } else {
         for (int k = 0; k < link.TriangleCount(); ++k) CollectLinkTriangle(query, k);
       }

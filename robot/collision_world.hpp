@@ -3,7 +3,7 @@
 /// walls and ceiling) and movable objects (prisms or meshes), all in the world frame, and a robot
 /// given as one collision mesh per link in the link's frame, posed per query.
 ///
-/// Semantics (triangle_tests.hpp): every body and link is the closed solid its closed mesh
+/// Semantics (geometry/mesh_queries.hpp): every body and link is the closed solid its closed mesh
 /// bounds; a link penetrates a body iff the two solids intersect, touching included, and a link
 /// wholly inside a body (or a body wholly inside a link) penetrates it. Every answer equals the
 /// brute-force oracle SolidsPenetrate(link mesh posed in the world, body mesh) exactly, touching

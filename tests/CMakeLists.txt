@@ -21,11 +21,12 @@ endfunction()
 
 pushgrasp_test(geometry_unit_tests
   SOURCES unit/geometry/polygon_set_test.cpp unit/geometry/pose2_test.cpp unit/geometry/svg_test.cpp
-          unit/geometry/mesh_test.cpp
+          unit/geometry/mesh_test.cpp unit/geometry/exact_predicates_test.cpp
+          unit/geometry/triangle_intersection_test.cpp unit/geometry/mesh_queries_test.cpp
   LIBS pushgrasp::geometry)
 
 pushgrasp_test(geometry_property_tests
-  SOURCES property/geometry/polygon_set_properties.cpp
+  SOURCES property/geometry/polygon_set_properties.cpp property/geometry/mesh_queries_properties.cpp
   LIBS pushgrasp::geometry rapidcheck rapidcheck_gtest)
 
 # The pushing mechanics link without the region algebra (plan validation will too).

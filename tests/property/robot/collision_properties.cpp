@@ -3,8 +3,7 @@
 // among them) on a table, with a shelf: zero disagreements, with Embree on every mesh and with
 // the default threshold. Many cases are built to be exactly degenerate: faces resting on faces,
 // corners on side faces, one ulp apart, links deep inside objects and objects inside links.
-// Also: the narrow phase is symmetric and invariant under exact rigid motions, and point in
-// solid agrees with an independent footprint test.
+// (The narrow phase on its own: tests/property/geometry/mesh_queries_properties.cpp.)
 
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
@@ -15,129 +14,37 @@
 #include <string>
 #include <vector>
 
+#include "geometry/mesh_queries.hpp"
 #include "robot/collision_world.hpp"
-#include "robot/triangle_tests.hpp"
+#include "support/mesh_generators.hpp"
+#include "support/meshes.hpp"
 
 namespace pushgrasp::robot {
 namespace {
 
 using Eigen::Isometry3d;
 using Eigen::Vector2d;
-using geometry::Bound;
-using geometry::BoxMesh;
-using geometry::CylinderMesh;
+using geometry::ComponentRepresentatives;
 using geometry::Prism;
 using geometry::PrismMesh;
 using geometry::Ring2d;
+using geometry::Vec3;
+using testing::AxisBox;
+using testing::Dyadic;
+using testing::GenAxisRotation;
+using testing::GenFootprint;
+using testing::GenLinkShape;
+using testing::GenRotation;
+using testing::InteriorPoint;
+using testing::LinkShape;
+using testing::Uniform;
 
 constexpr double kTableTop = 0.75;
-
-/// Uniform in [a, b), whatever rapidcheck's current size (gen::inRange narrows its range at small
-/// sizes, which would keep early cases in a corner of the scene).
-int Uniform(int a, int b) { return *rc::gen::resize(100, rc::gen::inRange(a, b)); }
-
-/// A multiple of 2^-bits in [lo, hi] (exact in binary, so that coincidences are exact).
-double Dyadic(double lo, double hi, int bits) {
-  const double scale = std::ldexp(1.0, bits);
-  const int a = static_cast<int>(std::ceil(lo * scale)), b = static_cast<int>(std::floor(hi * scale));
-  return std::ldexp(static_cast<double>(Uniform(a, b + 1)), -bits);
-}
-
-Vector2d DyadicPoint(const Vector2d& centre, double half, int bits) {
-  return {centre.x() + Dyadic(-half, half, bits), centre.y() + Dyadic(-half, half, bits)};
-}
-
-/// Strictly convex hull, counter-clockwise (Andrew's monotone chain on exact orientations).
-Ring2d ConvexHull(std::vector<Vector2d> points) {
-  std::sort(points.begin(), points.end(),
-            [](const Vector2d& a, const Vector2d& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
-  points.erase(std::unique(points.begin(), points.end()), points.end());
-  if (points.size() < 3) return {};
-  Ring2d hull(2 * points.size());
-  std::size_t k = 0;
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    while (k >= 2 && Orient2d(hull[k - 2], hull[k - 1], points[i]) <= 0) --k;
-    hull[k++] = points[i];
-  }
-  for (std::size_t i = points.size() - 1, t = k + 1; i-- > 0;) {
-    while (k >= t && Orient2d(hull[k - 2], hull[k - 1], points[i]) <= 0) --k;
-    hull[k++] = points[i];
-  }
-  hull.resize(k - 1);
-  return hull.size() >= 3 ? hull : Ring2d{};
-}
-
-/// A convex footprint about `centre`: a random hull, a thin rectangle at a random angle, or a
-/// sliver triangle. Dyadic vertices.
-Ring2d GenFootprint(const Vector2d& centre) {
-  const int kind = Uniform(0, 4);
-  const Vector2d p = DyadicPoint(centre, 0.0625, 10);
-  Vector2d u(Dyadic(-0.125, 0.125, 8), Dyadic(-0.125, 0.125, 8));
-  if (u.isZero()) u = Vector2d(0.0625, 0);
-  if (kind == 1) {  // thin rectangle: w exactly perpendicular to u, 1/64 to 1/8 of its length
-    const Vector2d w = Vector2d(-u.y(), u.x()) * std::ldexp(1.0, -Uniform(3, 7));
-    return ConvexHull({p, p + u, p + u + w, p + w});
-  }
-  if (kind == 2) {  // sliver: apex 2^-10 .. 2^-6 of the base length off the base's midpoint
-    const Vector2d w = Vector2d(-u.y(), u.x()) * std::ldexp(1.0, -Uniform(6, 11));
-    return ConvexHull({p, p + u, p + 0.5 * u + w});
-  }
-  for (int attempt = 0;; ++attempt) {
-    std::vector<Vector2d> points;
-    const int n = Uniform(3, 11);
-    for (int i = 0; i < n; ++i) points.push_back(DyadicPoint(centre, 0.125, 9));
-    Ring2d hull = ConvexHull(points);
-    if (!hull.empty()) return hull;
-    if (attempt > 5) return ConvexHull({p, p + Vector2d(0.0625, 0), p + Vector2d(0, 0.0625)});
-  }
-}
-
-/// A point strictly inside the convex ring (a dyadic combination of three of its vertices).
-Vector2d InteriorPoint(const Ring2d& ring) { return 0.25 * ring[0] + 0.25 * ring[1] + 0.5 * ring[2]; }
 
 struct Object {
   Ring2d footprint;
   double z0 = 0, z1 = 0;
 };
-
-struct LinkShape {
-  TriangleMesh mesh;
-  std::string description;
-  double bottom = 0;  // lowest z of the mesh in its frame
-};
-
-LinkShape GenLinkShape(int max_sides) {
-  if (Uniform(0, 2) == 0) {
-    const Vec3 h(Dyadic(0.015625, 0.25, 6), Dyadic(0.015625, 0.25, 6), Dyadic(0.015625, 0.25, 6));
-    std::ostringstream d;
-    d << "box half extents (" << h.x() << ", " << h.y() << ", " << h.z() << ")";
-    return {BoxMesh(h), d.str(), -h.z()};
-  }
-  const double radius = Dyadic(0.015625, 0.125, 6), half_height = Dyadic(0.015625, 0.25, 6);
-  const int sides = Uniform(3, max_sides + 1);
-  std::ostringstream d;
-  d << "cylinder r " << radius << " half height " << half_height << " sides " << sides;
-  return {CylinderMesh(radius, half_height, sides, Bound::kOuter), d.str(), -half_height};
-}
-
-Eigen::Matrix3d GenRotation() {
-  Eigen::Quaterniond q(Uniform(-1000, 1001), Uniform(-1000, 1001), Uniform(-1000, 1001),
-                       Uniform(-1000, 1001));
-  if (q.norm() == 0) return Eigen::Matrix3d::Identity();
-  return q.normalized().toRotationMatrix();
-}
-
-/// A rotation by quarter turns about the axes: entries 0 and +-1, exact.
-Eigen::Matrix3d GenAxisRotation() {
-  Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
-  const int turns = Uniform(0, 4);
-  for (int i = 0; i < turns; ++i) {
-    Eigen::Matrix3d quarter;
-    quarter << 0, -1, 0, 1, 0, 0, 0, 0, 1;
-    R = quarter * R;
-  }
-  return R;
-}
 
 /// A pose for a link: generic, or built to be exactly (or nearly) degenerate against an object.
 Isometry3d GenLinkPose(const LinkShape& link, const std::vector<Object>& objects, std::string& how) {
@@ -253,14 +160,6 @@ RandomScene GenScene(int max_links, int max_sides) {
   return scene;
 }
 
-TriangleMesh AxisBox(const Vec3& lo, const Vec3& hi) {
-  TriangleMesh box = BoxMesh(Vec3(1, 1, 1));
-  for (Vec3& v : box.vertices) {
-    for (int i = 0; i < 3; ++i) v[i] = v[i] < 0 ? lo[i] : hi[i];
-  }
-  return box;
-}
-
 CollisionWorld BuildWorld(const RandomScene& scene, CollisionWorld::Options options) {
   CollisionWorld world(options);
   world.AddStatic("table", AxisBox(Vec3(-1, -1, 0.5), Vec3(1, 1, kTableTop)));
@@ -318,59 +217,6 @@ void CheckAgainstOracle(int max_links, int max_sides) {
 RC_GTEST_PROP(CollisionWorldVsOracle, SmallLinksAgreeOnEveryCase, ()) { CheckAgainstOracle(6, 12); }
 
 RC_GTEST_PROP(CollisionWorldVsOracle, LargeCylinderLinksAgreeOnEveryCase, ()) { CheckAgainstOracle(4, 51); }
-
-// ---------------------------------------------------------------------------------------------
-// The narrow phase on its own.
-
-Vec3 GridPoint() { return Vec3(Dyadic(-1, 1, 2), Dyadic(-1, 1, 2), Dyadic(-1, 1, 2)); }
-
-RC_GTEST_PROP(TrianglesIntersect, SymmetricAndInvariantUnderExactRigidMotions, ()) {
-  const std::array<Vec3, 3> a{GridPoint(), GridPoint(), GridPoint()}, b{GridPoint(), GridPoint(), GridPoint()};
-  const bool hit = TrianglesIntersect(a[0], a[1], a[2], b[0], b[1], b[2]);
-  RC_ASSERT(TrianglesIntersect(b[2], b[0], b[1], a[1], a[0], a[2]) == hit);
-  // Quarter turns about z and x and a dyadic translation map the grid to itself exactly.
-  Eigen::Matrix3d R = GenAxisRotation();
-  if (Uniform(0, 2) == 1) {
-    Eigen::Matrix3d about_x;
-    about_x << 1, 0, 0, 0, 0, -1, 0, 1, 0;
-    R = about_x * R;
-  }
-  const Vec3 t(Dyadic(-4, 4, 3), Dyadic(-4, 4, 3), Dyadic(-4, 4, 3));
-  const auto m = [&](const Vec3& p) { return Vec3(R * p + t); };
-  RC_ASSERT(TrianglesIntersect(m(a[0]), m(a[1]), m(a[2]), m(b[0]), m(b[1]), m(b[2])) == hit);
-  RC_CLASSIFY(hit);
-}
-
-RC_GTEST_PROP(PointInSolid, PrismMeshMatchesTheFootprintTest, ()) {
-  const Ring2d ring = GenFootprint(Vector2d(0, 0));
-  const double z0 = Dyadic(-0.25, 0, 6), z1 = z0 + Dyadic(0.015625, 0.25, 6);
-  const TriangleMesh mesh = PrismMesh(Prism({{ring, {}}}, z0, z1));
-  for (int i = 0; i < 20; ++i) {
-    // Often exactly on a vertex, an edge or a cap plane.
-    Vec3 p(Dyadic(-0.25, 0.25, 7), Dyadic(-0.25, 0.25, 7), Dyadic(z0 - 0.0625, z1 + 0.0625, 6));
-    const int snap = Uniform(0, 4);
-    const std::size_t e = static_cast<std::size_t>(Uniform(0, static_cast<int>(ring.size())));
-    if (snap == 1) p.head<2>() = ring[e];
-    if (snap == 2) p.head<2>() = 0.5 * (ring[e] + ring[(e + 1) % ring.size()]);
-    if (snap == 3) p.head<2>() = InteriorPoint(ring);
-    // Closed convex counter-clockwise polygon: no vertex-edge orientation is negative.
-    bool in_footprint = true;
-    for (std::size_t k = 0; k < ring.size(); ++k) in_footprint &= Orient2d(ring[k], ring[(k + 1) % ring.size()], p.head<2>()) >= 0;
-    const bool expected = in_footprint && p.z() >= z0 && p.z() <= z1;
-    RC_ASSERT(PointInSolid(p, mesh) == expected);
-  }
-}
-
-RC_GTEST_PROP(SolidsPenetrate, IsSymmetric, ()) {
-  const LinkShape a = GenLinkShape(16), b = GenLinkShape(16);
-  Isometry3d X = Isometry3d::Identity();
-  X.linear() = Uniform(0, 2) == 0 ? GenRotation() : GenAxisRotation();
-  X.translation() = Vec3(Dyadic(-0.5, 0.5, 5), Dyadic(-0.5, 0.5, 5), Dyadic(-0.5, 0.5, 5));
-  const TriangleMesh moved = b.mesh.Transformed(X);
-  const bool hit = SolidsPenetrate(a.mesh, moved);
-  RC_ASSERT(SolidsPenetrate(moved, a.mesh) == hit);
-  RC_CLASSIFY(hit);
-}
 
 }  // namespace
 }  // namespace pushgrasp::robot

@@ -1,6 +1,7 @@
-// The exact narrow phase (orientation predicates, triangle-triangle, point in solid, the oracle)
-// and CollisionWorld on hand-made cases with known answers: disjoint, touching face to face, at
-// an edge and at a vertex, containment both ways, shelf walls, ignored objects, input checks.
+// CollisionWorld on hand-made cases with known answers, each also checked against the brute-force
+// oracle: disjoint, touching face to face, at an edge and at a vertex, containment both ways,
+// shelf walls, ignored objects, Embree against linear scans, threads, input checks. (The exact
+// narrow phase it decides with is tested in tests/unit/geometry.)
 
 #include "robot/collision_world.hpp"
 
@@ -14,17 +15,21 @@
 #include <thread>
 #include <vector>
 
-#include "robot/triangle_tests.hpp"
+#include "geometry/mesh_queries.hpp"
+#include "support/meshes.hpp"
 
 namespace pushgrasp::robot {
 namespace {
 
 using geometry::BoxMesh;
+using geometry::ComponentRepresentatives;
 using geometry::Prism;
 using geometry::PrismMesh;
 using geometry::Ring2d;
+using geometry::Vec3;
 using Eigen::Isometry3d;
 using Eigen::Vector2d;
+using testing::AxisBox;
 
 Isometry3d Translation(double x, double y, double z) {
   Isometry3d X = Isometry3d::Identity();
@@ -50,293 +55,8 @@ Isometry3d RandomRotation(std::mt19937_64& rng, const Vec3& t) {
   return X;
 }
 
-/// The axis-aligned box [lo, hi] as a mesh whose vertices are exactly lo and hi componentwise.
-TriangleMesh AxisBox(const Vec3& lo, const Vec3& hi) {
-  TriangleMesh box = BoxMesh(Vec3(1, 1, 1));
-  for (Vec3& v : box.vertices) {
-    for (int i = 0; i < 3; ++i) v[i] = v[i] < 0 ? lo[i] : hi[i];
-  }
-  return box;
-}
-
 Prism RectanglePrism(double x0, double y0, double x1, double y1, double z0, double z1) {
   return Prism({{Ring2d{{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}, {}}}, z0, z1);
-}
-
-// ---------------------------------------------------------------------------------------------
-// Predicates.
-
-TEST(Orient3d, SignFollowsTheRightHandRule) {
-  const Vec3 o(0, 0, 0), x(1, 0, 0), y(0, 1, 0);
-  EXPECT_EQ(Orient3d(o, x, y, Vec3(0, 0, 1)), 1);
-  EXPECT_EQ(Orient3d(o, x, y, Vec3(0, 0, -1)), -1);
-  EXPECT_EQ(Orient3d(o, x, y, Vec3(5, -3, 0)), 0);
-  EXPECT_EQ(Orient2d(Vector2d(0, 0), Vector2d(1, 0), Vector2d(0, 1)), 1);
-  EXPECT_EQ(Orient2d(Vector2d(0, 0), Vector2d(0, 1), Vector2d(1, 0)), -1);
-  EXPECT_EQ(Orient2d(Vector2d(0, 0), Vector2d(1, 1), Vector2d(3, 3)), 0);
-}
-
-/// 128-bit integers for exact reference determinants (a GCC/Clang extension).
-__extension__ typedef __int128 Int128;
-
-/// Exact determinant of integer points in 128-bit arithmetic.
-int ExactSign3(const std::array<std::int64_t, 12>& c) {
-  using I = Int128;
-  const I bx = c[3] - c[0], by = c[4] - c[1], bz = c[5] - c[2];
-  const I cx = c[6] - c[0], cy = c[7] - c[1], cz = c[8] - c[2];
-  const I dx = c[9] - c[0], dy = c[10] - c[1], dz = c[11] - c[2];
-  const I det = (by * cz - bz * cy) * dx + (bz * cx - bx * cz) * dy + (bx * cy - by * cx) * dz;
-  return det > 0 ? 1 : (det < 0 ? -1 : 0);
-}
-
-TEST(Orient3d, ExactOnNearlyCoplanarPointsWhereDoublesFail) {
-  // Integer coordinates (exact in doubles) whose products overflow 53 bits, so the floating-point
-  // determinant is rounded: points on a common plane, then nudged by one unit.
-  std::mt19937_64 rng(7);
-  std::uniform_int_distribution<std::int64_t> big(-(std::int64_t{1} << 36), std::int64_t{1} << 36);
-  std::uniform_int_distribution<int> coefficient(-3, 3), nudge(-1, 1);
-  int zeros = 0, nonzeros = 0;
-  for (int trial = 0; trial < 20000; ++trial) {
-    std::array<std::int64_t, 12> c{};
-    for (int i = 0; i < 3; ++i) {
-      const auto k = static_cast<std::size_t>(i);
-      c[k] = big(rng);
-      c[3 + k] = c[k] + big(rng);
-      c[6 + k] = c[k] + big(rng);
-    }
-    // d = a + s (b - a) + t (c - a) with small integers s, t: exactly coplanar, then nudged.
-    const int s = coefficient(rng), t = coefficient(rng);
-    for (int i = 0; i < 3; ++i) {
-      const auto k = static_cast<std::size_t>(i);
-      c[9 + k] = c[k] + s * (c[3 + k] - c[k]) + t * (c[6 + k] - c[k]) + nudge(rng);
-    }
-    const auto p = [&](int i) {
-      const auto k = static_cast<std::size_t>(3 * i);
-      // Scaling by 2^-30 is exact and keeps the sign.
-      return Vec3(std::ldexp(static_cast<double>(c[k]), -30), std::ldexp(static_cast<double>(c[k + 1]), -30),
-                  std::ldexp(static_cast<double>(c[k + 2]), -30));
-    };
-    const int expected = ExactSign3(c);
-    ASSERT_EQ(Orient3d(p(0), p(1), p(2), p(3)), expected) << "trial " << trial;
-    ASSERT_EQ(Orient3d(p(1), p(2), p(0), p(3)), expected) << "trial " << trial;
-    ASSERT_EQ(Orient3d(p(1), p(0), p(2), p(3)), -expected) << "trial " << trial;
-    (expected == 0 ? zeros : nonzeros)++;
-  }
-  EXPECT_GT(zeros, 500);  // all three nudges zero: 1 in 27
-  EXPECT_GT(nonzeros, 10000);
-}
-
-TEST(Orient3d, ExactWhenCoordinateDifferencesAreNotRepresentable) {
-  // Points on the plane z = x with coordinates of mixed magnitudes (full mantissas), so that even
-  // the differences are rounded: the determinant is exactly zero; lifting d by one ulp gives the
-  // sign of the triangle's xy orientation.
-  std::mt19937_64 rng(13);
-  std::uniform_real_distribution<double> exponent(-3, 3), unit(-1, 1);
-  const auto coordinate = [&] { return unit(rng) * std::pow(10.0, exponent(rng)); };
-  for (int trial = 0; trial < 5000; ++trial) {
-    std::array<Vec3, 4> p;
-    for (Vec3& v : p) {
-      const double x = coordinate();
-      v = Vec3(x, coordinate(), x);
-    }
-    ASSERT_EQ(Orient3d(p[0], p[1], p[2], p[3]), 0) << "trial " << trial;
-    const int xy = Orient2d(Vector2d(p[0].x(), p[0].y()), Vector2d(p[1].x(), p[1].y()), Vector2d(p[2].x(), p[2].y()));
-    const Vec3 up(p[3].x(), p[3].y(), std::nextafter(p[3].z(), 1e300));
-    const Vec3 down(p[3].x(), p[3].y(), std::nextafter(p[3].z(), -1e300));
-    ASSERT_EQ(Orient3d(p[0], p[1], p[2], up), xy) << "trial " << trial;
-    ASSERT_EQ(Orient3d(p[0], p[1], p[2], down), -xy) << "trial " << trial;
-  }
-}
-
-TEST(Orient2d, ExactOnNearlyCollinearPoints) {
-  std::mt19937_64 rng(11);
-  std::uniform_int_distribution<std::int64_t> big(-(std::int64_t{1} << 50), std::int64_t{1} << 50);
-  std::uniform_int_distribution<std::int64_t> difference(-(std::int64_t{1} << 40), std::int64_t{1} << 40);
-  std::uniform_int_distribution<int> coefficient(-7, 7), nudge(-1, 1);
-  for (int trial = 0; trial < 20000; ++trial) {
-    const std::int64_t ax = big(rng), ay = big(rng), ux = difference(rng), uy = difference(rng), s = coefficient(rng);
-    const std::int64_t bx = ax + ux, by = ay + uy, cx = ax + s * ux + nudge(rng), cy = ay + s * uy + nudge(rng);
-    using I = Int128;
-    const I det = I(bx - ax) * I(cy - ay) - I(by - ay) * I(cx - ax);
-    const int expected = det > 0 ? 1 : (det < 0 ? -1 : 0);
-    const auto d = [](std::int64_t v) { return static_cast<double>(v); };
-    ASSERT_EQ(Orient2d(Vector2d(d(ax), d(ay)), Vector2d(d(bx), d(by)), Vector2d(d(cx), d(cy))), expected)
-        << "trial " << trial;
-  }
-}
-
-// ---------------------------------------------------------------------------------------------
-// Triangle-triangle.
-
-bool Intersect(const std::array<Vec3, 3>& a, const std::array<Vec3, 3>& b) {
-  return TrianglesIntersect(a[0], a[1], a[2], b[0], b[1], b[2]);
-}
-
-TEST(TrianglesIntersect, SeparatedCrossingAndTouchingCases) {
-  const std::array<Vec3, 3> a{Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0)};
-  // Separated above the plane.
-  EXPECT_FALSE(Intersect(a, {Vec3(0, 0, 1), Vec3(1, 0, 1), Vec3(0, 1, 2)}));
-  // Piercing.
-  EXPECT_TRUE(Intersect(a, {Vec3(0.25, 0.25, -1), Vec3(0.25, 0.25, 1), Vec3(2, 2, 0.5)}));
-  // A vertex touching the interior; then one ulp above it (in the plane z = 1, so that one ulp
-  // is not subnormal).
-  EXPECT_TRUE(Intersect(a, {Vec3(0.25, 0.25, 0), Vec3(0.25, 0.5, 1), Vec3(0.5, 0.25, 1)}));
-  const std::array<Vec3, 3> a1{Vec3(0, 0, 1), Vec3(1, 0, 1), Vec3(0, 1, 1)};
-  EXPECT_TRUE(Intersect(a1, {Vec3(0.25, 0.25, 1), Vec3(0.25, 0.5, 2), Vec3(0.5, 0.25, 2)}));
-  EXPECT_FALSE(Intersect(a1, {Vec3(0.25, 0.25, std::nextafter(1.0, 2.0)), Vec3(0.25, 0.5, 2), Vec3(0.5, 0.25, 2)}));
-  // Vertex to vertex.
-  EXPECT_TRUE(Intersect(a, {Vec3(1, 0, 0), Vec3(2, 0, 1), Vec3(2, 1, 1)}));
-  // Edge crossing edge at a single point (non-coplanar).
-  EXPECT_TRUE(Intersect(a, {Vec3(0.5, -1, 0), Vec3(0.5, 0, 0), Vec3(0.5, -1, 1)}));
-  // Coplanar: overlapping, sharing an edge, one inside the other, disjoint, touching at a vertex.
-  EXPECT_TRUE(Intersect(a, {Vec3(0.5, 0.5, 0), Vec3(-1, 0.25, 0), Vec3(0.25, -1, 0)}));
-  EXPECT_TRUE(Intersect(a, {Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(1, 1, 0)}));
-  EXPECT_TRUE(Intersect(a, {Vec3(0.1, 0.1, 0), Vec3(0.2, 0.1, 0), Vec3(0.1, 0.2, 0)}));
-  EXPECT_TRUE(Intersect({Vec3(0.1, 0.1, 0), Vec3(0.2, 0.1, 0), Vec3(0.1, 0.2, 0)}, a));
-  EXPECT_FALSE(Intersect(a, {Vec3(1, 1, 0), Vec3(2, 1, 0), Vec3(1, 2, 0)}));
-  EXPECT_TRUE(Intersect(a, {Vec3(0.5, 0.5, 0), Vec3(2, 1, 0), Vec3(1, 2, 0)}));
-}
-
-TEST(TrianglesIntersect, DegenerateTrianglesAreTheirSegmentsAndPoints) {
-  const std::array<Vec3, 3> a{Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0)};
-  // A segment (three collinear points, the middle one listed last) piercing the triangle.
-  EXPECT_TRUE(Intersect(a, {Vec3(0.25, 0.25, -1), Vec3(0.25, 0.25, 1), Vec3(0.25, 0.25, 0.5)}));
-  EXPECT_FALSE(Intersect(a, {Vec3(0.25, 0.25, 0.5), Vec3(0.25, 0.25, 1), Vec3(0.25, 0.25, 0.75)}));
-  // A segment in the plane crossing an edge, and one outside.
-  EXPECT_TRUE(Intersect(a, {Vec3(-1, 0.5, 0), Vec3(1, 0.5, 0), Vec3(0, 0.5, 0)}));
-  EXPECT_FALSE(Intersect(a, {Vec3(-1, 2, 0), Vec3(1, 2, 0), Vec3(0, 2, 0)}));
-  // A point on the triangle and off it.
-  EXPECT_TRUE(Intersect(a, {Vec3(0.5, 0.5, 0), Vec3(0.5, 0.5, 0), Vec3(0.5, 0.5, 0)}));
-  EXPECT_FALSE(Intersect(a, {Vec3(0.5, 0.5, 1e-9), Vec3(0.5, 0.5, 1e-9), Vec3(0.5, 0.5, 1e-9)}));
-  // Segment against segment: crossing, collinear overlapping, collinear apart, skew.
-  const std::array<Vec3, 3> s{Vec3(0, 0, 0), Vec3(2, 2, 2), Vec3(1, 1, 1)};
-  EXPECT_TRUE(Intersect(s, {Vec3(0, 2, 0), Vec3(2, 0, 2), Vec3(1, 1, 1)}));
-  EXPECT_TRUE(Intersect(s, {Vec3(1.5, 1.5, 1.5), Vec3(3, 3, 3), Vec3(2.5, 2.5, 2.5)}));
-  EXPECT_FALSE(Intersect(s, {Vec3(2.5, 2.5, 2.5), Vec3(3, 3, 3), Vec3(2.75, 2.75, 2.75)}));
-  EXPECT_FALSE(Intersect(s, {Vec3(0, 2, 0), Vec3(2, 0, 0), Vec3(1, 1, 0)}));
-  // A point against a segment.
-  EXPECT_TRUE(Intersect(s, {Vec3(0.5, 0.5, 0.5), Vec3(0.5, 0.5, 0.5), Vec3(0.5, 0.5, 0.5)}));
-  EXPECT_FALSE(Intersect(s, {Vec3(0.5, 0.5, 0.75), Vec3(0.5, 0.5, 0.75), Vec3(0.5, 0.5, 0.75)}));
-}
-
-/// Independent oracle for small integer triangles: the separating axis theorem on the Minkowski
-/// difference, with candidate axes generated from all edge directions and vertex differences
-/// (pairwise and triple cross products), which covers the flat and degenerate cases.
-bool SeparatingAxisIntersect(const std::array<Eigen::Vector3i, 3>& a, const std::array<Eigen::Vector3i, 3>& b) {
-  using V = Eigen::Matrix<std::int64_t, 3, 1>;
-  std::vector<V> gen;
-  for (int i = 0; i < 3; ++i) {
-    gen.push_back((a[static_cast<std::size_t>((i + 1) % 3)] - a[static_cast<std::size_t>(i)]).cast<std::int64_t>());
-    gen.push_back((b[static_cast<std::size_t>((i + 1) % 3)] - b[static_cast<std::size_t>(i)]).cast<std::int64_t>());
-    for (int j = 0; j < 3; ++j) gen.push_back((a[static_cast<std::size_t>(i)] - b[static_cast<std::size_t>(j)]).cast<std::int64_t>());
-  }
-  std::vector<V> axes = gen;
-  for (const V& u : gen) {
-    for (const V& v : gen) {
-      const V uv = u.cross(v);
-      if (uv.isZero()) continue;
-      axes.push_back(uv);
-      for (const V& w : gen) {
-        const V t = uv.cross(w);
-        if (!t.isZero()) axes.push_back(t);
-      }
-    }
-  }
-  for (const V& n : axes) {
-    std::int64_t amin = INT64_MAX, amax = INT64_MIN, bmin = INT64_MAX, bmax = INT64_MIN;
-    for (int i = 0; i < 3; ++i) {
-      const std::int64_t pa = n.dot(a[static_cast<std::size_t>(i)].cast<std::int64_t>());
-      const std::int64_t pb = n.dot(b[static_cast<std::size_t>(i)].cast<std::int64_t>());
-      amin = std::min(amin, pa), amax = std::max(amax, pa), bmin = std::min(bmin, pb), bmax = std::max(bmax, pb);
-    }
-    if (amax < bmin || bmax < amin) return false;
-  }
-  return true;
-}
-
-TEST(TrianglesIntersect, AgreesWithSeparatingAxesOnDegenerateGridTriangles) {
-  // Coordinates on a tiny grid make coplanar, collinear, touching and degenerate pairs common.
-  std::mt19937_64 rng(3);
-  std::uniform_int_distribution<int> coordinate(-2, 2);
-  int hits = 0, degenerate = 0;
-  for (int trial = 0; trial < 3000; ++trial) {
-    std::array<Eigen::Vector3i, 3> a, b;
-    for (auto* t : {&a, &b}) {
-      for (auto& v : *t) v = Eigen::Vector3i(coordinate(rng), coordinate(rng), coordinate(rng));
-    }
-    // Flatten some pairs into one plane, so that coplanar cases are frequent too.
-    if (trial % 3 == 0) {
-      for (auto* t : {&a, &b}) {
-        for (auto& v : *t) v.z() = 0;
-      }
-    }
-    const bool expected = SeparatingAxisIntersect(a, b);
-    // Scale by 2^-3 and shift by a dyadic offset: exact, so the answer must not change.
-    const auto f = [](const Eigen::Vector3i& v) { return Vec3(v.cast<double>() * 0.125 + Vec3(0.75, -1.5, 2.25)); };
-    const std::array<Vec3, 3> fa{f(a[0]), f(a[1]), f(a[2])}, fb{f(b[0]), f(b[1]), f(b[2])};
-    ASSERT_EQ(Intersect(fa, fb), expected) << "trial " << trial;
-    ASSERT_EQ(Intersect(fb, fa), expected) << "trial " << trial;
-    ASSERT_EQ(Intersect({fa[1], fa[2], fa[0]}, {fb[2], fb[1], fb[0]}), expected) << "trial " << trial;
-    hits += expected ? 1 : 0;
-    const Eigen::Vector3i na = (a[1] - a[0]).cross(a[2] - a[0]);
-    degenerate += na.isZero() ? 1 : 0;
-  }
-  EXPECT_GT(hits, 300);
-  EXPECT_GT(degenerate, 100);
-}
-
-// ---------------------------------------------------------------------------------------------
-// Point in solid and the oracle.
-
-TEST(PointInSolid, ClosedBoxIncludesItsBoundaryExactly) {
-  const TriangleMesh box = AxisBox(Vec3(0, 0, 0), Vec3(1, 1, 1));
-  EXPECT_TRUE(PointInSolid(Vec3(0.5, 0.5, 0.5), box));
-  EXPECT_TRUE(PointInSolid(Vec3(1, 0.5, 0.5), box));   // on a face
-  EXPECT_TRUE(PointInSolid(Vec3(1, 1, 0.5), box));     // on an edge
-  EXPECT_TRUE(PointInSolid(Vec3(1, 1, 1), box));       // a vertex
-  EXPECT_TRUE(PointInSolid(Vec3(0.5, 0.5, 0), box));   // on a face diagonal
-  EXPECT_FALSE(PointInSolid(Vec3(std::nextafter(1.0, 2.0), 0.5, 0.5), box));
-  EXPECT_FALSE(PointInSolid(Vec3(2, 0.5, 0.5), box));
-}
-
-TEST(PointInSolid, GridPointsOfAPrismWithAHoleMatchTheFootprint) {
-  // Outer square [0, 4]^2, hole [1, 2]^2, z in [0, 1]; query points on a grid that lines rays up
-  // with edges and vertices all the time.
-  const Prism prism({{Ring2d{{0, 0}, {4, 0}, {4, 4}, {0, 4}}, {Ring2d{{1, 1}, {1, 2}, {2, 2}, {2, 1}}}}}, 0, 1);
-  const TriangleMesh mesh = PrismMesh(prism);
-  ASSERT_TRUE(mesh.IsClosed());
-  for (int i = -2; i <= 18; ++i) {
-    for (int j = -2; j <= 18; ++j) {
-      for (const double z : {-0.5, 0.0, 0.5, 1.0, 1.5}) {
-        const double x = 0.25 * i, y = 0.25 * j;
-        const bool in_outer = x >= 0 && x <= 4 && y >= 0 && y <= 4;
-        const bool in_open_hole = x > 1 && x < 2 && y > 1 && y < 2;
-        const bool expected = in_outer && !in_open_hole && z >= 0 && z <= 1;
-        ASSERT_EQ(PointInSolid(Vec3(x, y, z), mesh), expected) << x << ", " << y << ", " << z;
-      }
-    }
-  }
-}
-
-TEST(ComponentRepresentatives, OneSmallestVertexPerShellAndUnusedVerticesLeftOut) {
-  TriangleMesh two = AxisBox(Vec3(0, 0, 0), Vec3(1, 1, 1));
-  two.vertices.push_back(Vec3(9, 9, 9));  // unused
-  two.Append(AxisBox(Vec3(2, 0, 0), Vec3(3, 1, 1)));
-  EXPECT_EQ(ComponentRepresentatives(two), (std::vector<int>{0, 9}));
-}
-
-TEST(SolidsPenetrate, DisjointTouchingAndContainedBoxes) {
-  const TriangleMesh a = AxisBox(Vec3(0, 0, 0), Vec3(1, 1, 1));
-  EXPECT_FALSE(SolidsPenetrate(a, AxisBox(Vec3(2, 0, 0), Vec3(3, 1, 1))));
-  EXPECT_FALSE(SolidsPenetrate(a, AxisBox(Vec3(std::nextafter(1.0, 2.0), 0, 0), Vec3(3, 1, 1))));
-  EXPECT_TRUE(SolidsPenetrate(a, AxisBox(Vec3(1, 0, 0), Vec3(2, 1, 1))));           // face to face
-  EXPECT_TRUE(SolidsPenetrate(a, AxisBox(Vec3(1, 0.25, 0.25), Vec3(2, 0.75, 0.75))));  // face inside face
-  EXPECT_TRUE(SolidsPenetrate(a, AxisBox(Vec3(1, 1, 0), Vec3(2, 2, 1))));           // edge to edge
-  EXPECT_TRUE(SolidsPenetrate(a, AxisBox(Vec3(1, 1, 1), Vec3(2, 2, 2))));           // vertex to vertex
-  const TriangleMesh inner = AxisBox(Vec3(0.25, 0.25, 0.25), Vec3(0.75, 0.75, 0.75));
-  EXPECT_TRUE(SolidsPenetrate(a, inner));  // inner wholly inside: no triangles meet
-  EXPECT_TRUE(SolidsPenetrate(inner, a));
-  EXPECT_FALSE(SolidsPenetrate(a, TriangleMesh{}));
 }
 
 // ---------------------------------------------------------------------------------------------
