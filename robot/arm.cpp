@@ -1,8 +1,9 @@
 #include "robot/arm.hpp"
 
 #include <algorithm>
-#include <stdexcept>
+#include <string>
 
+#include "geometry/errors/contract.hpp"
 #include "robot/motion_planner.hpp"
 
 namespace pushgrasp::robot {
@@ -16,7 +17,7 @@ Arm::Arm(RobotModel model, KinematicChain chain, const Eigen::Isometry3d& base)
   }
   for (const std::string& name : chain_.JointNames()) {
     const int index = tree_.VariableIndex(name);
-    if (index < 0) throw std::invalid_argument("arm: chain joint '" + name + "' is not a joint of the model");
+    PUSHGRASP_REQUIRE(index >= 0, "arm: chain joint '" + name + "' is not a joint of the model");
     chain_in_tree_.push_back(index);
   }
   levers_ = LeverArms(model_, chain_);
@@ -24,21 +25,18 @@ Arm::Arm(RobotModel model, KinematicChain chain, const Eigen::Isometry3d& base)
 
 void Arm::SetOtherJoint(const std::string& joint, double value) {
   const int index = tree_.VariableIndex(joint);
-  if (index < 0) throw std::invalid_argument("arm: '" + joint + "' is not a moving, non-mimic joint of the model");
-  if (std::find(chain_in_tree_.begin(), chain_in_tree_.end(), index) != chain_in_tree_.end()) {
-    throw std::invalid_argument("arm: '" + joint + "' is on the chain; pass it in q");
-  }
+  PUSHGRASP_REQUIRE(index >= 0, "arm: '" + joint + "' is not a moving, non-mimic joint of the model");
+  PUSHGRASP_REQUIRE(std::find(chain_in_tree_.begin(), chain_in_tree_.end(), index) == chain_in_tree_.end(),
+                    "arm: '" + joint + "' is on the chain; pass it in q");
   const Joint* j = model_.FindJoint(joint);
-  if (!(value >= j->lower && value <= j->upper)) {
-    throw std::invalid_argument("arm: " + joint + " = " + std::to_string(value) + " is outside its limits");
-  }
+  PUSHGRASP_REQUIRE(value >= j->lower && value <= j->upper,
+                    "arm: " + joint + " = " + std::to_string(value) + " is outside its limits");
   variables_[index] = value;
 }
 
 std::vector<Eigen::Isometry3d> Arm::LinkPoses(const Eigen::VectorXd& q) const {
-  if (q.size() != Dof()) {
-    throw std::invalid_argument("arm: expected " + std::to_string(Dof()) + " joint values, got " + std::to_string(q.size()));
-  }
+  PUSHGRASP_REQUIRE(q.size() == Dof(),
+                    "arm: expected " + std::to_string(Dof()) + " joint values, got " + std::to_string(q.size()));
   Eigen::VectorXd v = variables_;
   for (int k = 0; k < Dof(); ++k) v[chain_in_tree_[static_cast<std::size_t>(k)]] = q[k];
   return tree_.LinkPoses(v, base_);

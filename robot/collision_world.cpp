@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "geometry/errors/contract.hpp"
 #include "geometry/exact_predicates.hpp"
 #include "geometry/mesh_queries.hpp"
 #include "geometry/triangle_intersection.hpp"
@@ -38,6 +39,22 @@ using internal::SquaredDistance;
 /// candidates that the exact tests then reject.
 constexpr double kMargin = 1e-7;
 constexpr double kOrthonormalTolerance = 1e-9;
+
+/// Why `mesh` cannot stand for a solid, as the end of "mesh of 'name' ...", or "" if it can: it
+/// fails CheckInvariants, or it is not closed.
+std::string SolidMeshProblem(const TriangleMesh& mesh) {
+  try {
+    mesh.CheckInvariants();
+  } catch (const std::logic_error& e) {
+    return std::string("is invalid: ") + e.what();
+  }
+  if (mesh.IsClosed()) return "";
+  // Appended piece by piece: `"literal" + std::string&&` trips GCC 12's bogus -Wrestrict (bug 105329).
+  std::string problem = "(";
+  problem += std::to_string(mesh.triangles.size());
+  problem += " triangles) is not closed: every edge must be used by exactly two triangles, once in each direction";
+  return problem;
+}
 
 std::string Num(double v) {
   std::ostringstream out;
@@ -260,17 +277,8 @@ struct CollisionWorld::Impl {
   }
 
   int AddBody(const char* function, std::string name, TriangleMesh mesh, bool is_static) {
-    try {
-      mesh.CheckInvariants();
-    } catch (const std::logic_error& e) {
-      throw std::invalid_argument(std::string(function) + ": mesh of '" + name + "' is invalid: " + e.what());
-    }
-    if (!mesh.IsClosed()) {
-      throw std::invalid_argument(std::string(function) + ": mesh of '" + name + "' (" +
-                                  std::to_string(mesh.triangles.size()) +
-                                  " triangles) is not closed: every edge must be used by exactly two triangles, "
-                                  "once in each direction");
-    }
+    const std::string problem = SolidMeshProblem(mesh);
+    PUSHGRASP_REQUIRE(problem.empty(), std::string(function) + ": mesh of '" + name + "' " + problem);
     Invalidate();
     Body body;
     body.name = std::move(name);
@@ -318,20 +326,17 @@ struct CollisionWorld::Impl {
 
   void CheckQuery(const char* function, std::span<const Isometry3d> poses) const {
     if (!committed) throw std::logic_error(std::string(function) + ": call Commit() after the last change first");
-    if (poses.size() != links.size()) {
-      throw std::invalid_argument(std::string(function) + ": got " + std::to_string(poses.size()) +
-                                  " link poses for a robot of " + std::to_string(links.size()) + " links");
-    }
+    PUSHGRASP_REQUIRE(poses.size() == links.size(), std::string(function) + ": got " + std::to_string(poses.size()) +
+                                                         " link poses for a robot of " + std::to_string(links.size()) +
+                                                         " links");
     for (std::size_t i = 0; i < poses.size(); ++i) {
-      if (!poses[i].matrix().allFinite()) {
-        throw std::invalid_argument(std::string(function) + ": pose of link " + std::to_string(i) + " is not finite");
-      }
+      PUSHGRASP_REQUIRE(poses[i].matrix().allFinite(),
+                        std::string(function) + ": pose of link " + std::to_string(i) + " is not finite");
       const Eigen::Matrix3d R = poses[i].linear();
       const double error = (R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
-      if (!(error <= kOrthonormalTolerance)) {
-        throw std::invalid_argument(std::string(function) + ": pose of link " + std::to_string(i) +
-                                    " is not rigid: |R^T R - I| = " + Num(error) + " > " + Num(kOrthonormalTolerance));
-      }
+      PUSHGRASP_REQUIRE(error <= kOrthonormalTolerance, std::string(function) + ": pose of link " + std::to_string(i) +
+                                                            " is not rigid: |R^T R - I| = " + Num(error) + " > " +
+                                                            Num(kOrthonormalTolerance));
     }
   }
 
@@ -465,10 +470,8 @@ struct CollisionWorld::Impl {
 
 CollisionWorld::CollisionWorld() : CollisionWorld(Options{}) {}
 CollisionWorld::CollisionWorld(Options options) {
-  if (options.embree_min_triangles < 0) {
-    throw std::invalid_argument("CollisionWorld: Options::embree_min_triangles must be >= 0, got " +
-                                std::to_string(options.embree_min_triangles));
-  }
+  PUSHGRASP_REQUIRE(options.embree_min_triangles >= 0, "CollisionWorld: Options::embree_min_triangles must be >= 0, got " +
+                                                          std::to_string(options.embree_min_triangles));
   impl_ = std::make_unique<Impl>(options);
 }
 CollisionWorld::~CollisionWorld() = default;
@@ -511,17 +514,8 @@ int CollisionWorld::AddObjectMesh(std::string name, TriangleMesh mesh_in_world) 
 void CollisionWorld::SetRobot(std::vector<TriangleMesh> link_meshes_in_link_frames) {
   Impl& impl = Checked();
   for (std::size_t i = 0; i < link_meshes_in_link_frames.size(); ++i) {
-    const TriangleMesh& mesh = link_meshes_in_link_frames[i];
-    try {
-      mesh.CheckInvariants();
-    } catch (const std::logic_error& e) {
-      throw std::invalid_argument("CollisionWorld::SetRobot: mesh of link " + std::to_string(i) +
-                                  " is invalid: " + e.what());
-    }
-    if (!mesh.IsClosed()) {
-      throw std::invalid_argument("CollisionWorld::SetRobot: mesh of link " + std::to_string(i) + " (" +
-                                  std::to_string(mesh.triangles.size()) + " triangles) is not closed");
-    }
+    const std::string problem = SolidMeshProblem(link_meshes_in_link_frames[i]);
+    PUSHGRASP_REQUIRE(problem.empty(), "CollisionWorld::SetRobot: mesh of link " + std::to_string(i) + " " + problem);
   }
   impl.Invalidate();
   impl.links.clear();
@@ -561,10 +555,9 @@ bool CollisionWorld::RobotIsFree(std::span<const Eigen::Isometry3d> link_poses,
   const Impl& impl = Checked();
   impl.CheckQuery("CollisionWorld::RobotIsFree", link_poses);
   for (const int id : ignored_objects) {
-    if (id < 0 || id >= static_cast<int>(impl.object_bodies.size())) {
-      throw std::invalid_argument("CollisionWorld::RobotIsFree: ignored object id " + std::to_string(id) +
-                                  " is not one of the " + std::to_string(impl.object_bodies.size()) + " objects");
-    }
+    PUSHGRASP_REQUIRE(id >= 0 && id < static_cast<int>(impl.object_bodies.size()),
+                      "CollisionWorld::RobotIsFree: ignored object id " + std::to_string(id) + " is not one of the " +
+                          std::to_string(impl.object_bodies.size()) + " objects");
   }
   Scratch& s = impl.BeginQuery();
   for (const int id : ignored_objects) s.body_done[static_cast<std::size_t>(impl.object_bodies[static_cast<std::size_t>(id)])] = 1;

@@ -37,7 +37,7 @@ TriangleMesh CylinderPrimitiveMesh(double radius, double length, int sides) {
 
 TriangleMesh SpherePrimitiveMesh(double radius, int sides) {
   RequireSize(radius, "sphere radius");
-  if (sides < 4) throw std::invalid_argument("sphere: need at least 4 sides");
+  PUSHGRASP_REQUIRE(sides >= 4, "sphere: need at least 4 sides, got " + std::to_string(sides));
   const int rings = std::max(2, sides / 2);
   TriangleMesh mesh;
   mesh.vertices.emplace_back(0, 0, -1);

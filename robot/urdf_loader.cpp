@@ -13,6 +13,7 @@
 #include <set>
 #include <sstream>
 
+#include "geometry/errors/contract.hpp"
 #include "robot/mesh_loader.hpp"
 #include "robot/primitive_meshes.hpp"
 
@@ -225,6 +226,9 @@ LoadedRobot LoadUrdf(const fs::path& urdf, const PackagePaths& packages) {
       }
       try {
         out.collision.Append(GeometryMesh(*collision.geometry, folder, packages).Transformed(ToIsometry(collision.origin)));
+      } catch (const ContractViolation& e) {
+        // A primitive's size contract: the file's problem, without our source location.
+        problems.Error(line, "link '" + name + "' collision: " + e.message());
       } catch (const std::exception& e) {
         problems.Error(line, "link '" + name + "' collision: " + e.what());
       }

@@ -175,12 +175,16 @@ TEST_F(UrdfLoaderTest, EachBadInputIsReportedWithFileAndLine) {
       {Edited("<mimic joint=\"finger_a_joint\"", "<mimic joint=\"finger_c_joint\""), "<joint name=\"finger_b_joint\"",
        "mimics 'finger_c_joint', which does not exist"},
       {Edited("lower=\"-1\" upper=\"1.5\"", "lower=\"1\" upper=\"-1.5\""), "<joint name=\"j2\"", "lower limit above"},
+      {Edited("<box size=\"0.2 0.2 0.1\"/>", "<box size=\"0 0.2 0.1\"/>"), "<box size=\"0 0.2 0.1\"/>",
+       "link 'base' collision: box size x must be finite and > 0, got 0"},
   };
   for (const Case& c : cases) {
     const std::string errors = Errors(c.text);
     const std::string located = Path() + ":" + std::to_string(LineOf(c.text, c.needle)) + ": error: ";
     EXPECT_NE(errors.find(located), std::string::npos) << "expected '" << located << "' in:\n" << errors;
     EXPECT_NE(errors.find(c.message), std::string::npos) << "expected '" << c.message << "' in:\n" << errors;
+    // A contract of ours that the file breaks is the file's problem, told without our source line.
+    EXPECT_EQ(errors.find("(requires `"), std::string::npos) << errors;
   }
   const std::string missing = testing::Joined(testing::DiagnosticsOf([&] { LoadUrdf(dir_ / "absent.urdf"); }));
   EXPECT_NE(missing.find("absent.urdf: error: cannot read the URDF file"), std::string::npos) << missing;
