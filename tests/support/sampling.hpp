@@ -38,6 +38,25 @@ inline Eigen::Vector3d PoseInEllipsoid(std::mt19937_64& rng, const mechanics::Ob
   return {e.x + k * e.sigma_x * u.x(), e.y + k * e.sigma_y * u.y(), theta};
 }
 
+/// A point uniformly distributed on the unit sphere of dimension `dim` (2: the circle, or 3).
+inline Eigen::Vector3d OnUnitSphere(std::mt19937_64& rng, int dim) {
+  for (;;) {
+    const Eigen::Vector3d v = InUnitBall(rng, dim);
+    if (v.squaredNorm() > 1e-6) return v.normalized();
+  }
+}
+
+/// A pose on the surface of the true uncertainty ellipsoid, pulled in by kShrink: a true member
+/// on the true set's boundary, where an outer bound that is slightly too small fails.
+inline Eigen::Vector3d PoseOnEllipsoid(std::mt19937_64& rng, const mechanics::ObjectShape& shape,
+                                       const regions::PoseGaussian& e, const regions::UncertaintyOptions& o) {
+  const int dof = shape.IsRotationallySymmetric() ? 2 : 3;
+  const double k = regions::MahalanobisRadius(o.epsilon, dof) * kShrink;
+  const Eigen::Vector3d u = OnUnitSphere(rng, dof);
+  const double theta = dof == 3 ? e.theta + k * e.sigma_theta * u.z() : Uniform(rng, -M_PI, M_PI);
+  return {e.x + k * e.sigma_x * u.x(), e.y + k * e.sigma_y * u.y(), theta};
+}
+
 /// A point uniformly distributed in the true footprint (object frame), shrunk by kShrink.
 inline Vec2 PointInFootprint(std::mt19937_64& rng, const mechanics::ObjectShape& shape) {
   if (shape.IsRotationallySymmetric()) return InUnitBall(rng, 2).head<2>() * shape.radius() * kShrink;
