@@ -2,9 +2,10 @@
 // C(a, d) are each simulated at every parameter extreme and must all be captured within d
 // (cylinders: within d plus the simulator's step error, since the closed-form region reaches the
 // exact boundary; box regions already keep that margin). Tightness compares the region's area
-// with the true capture set, estimated from simulations on a dense lateral grid (translation
-// invariance makes one simulation per column exact in y: the set is y_contact <= y <=
-// y_contact + d - d*(x)).
+// with the true capture set, estimated from simulations independently of the code under test:
+// cylinders on a dense lateral grid (translation invariance makes one simulation per column
+// exact in y: the set is y_contact <= y <= y_contact + d - d*(x)); boxes by brute force, a
+// simulation from every cell of a grid over a narrow slice.
 //
 // PUSHGRASP_SOUNDNESS_SAMPLES overrides the number of poses per shape (default 10,000).
 
@@ -169,6 +170,21 @@ SimulatedPose PoseAt(const SimulationResult& r, const Pose& start, double travel
   return at;
 }
 
+/// nu is what was asked for: steps + 1 non-empty regions at travels k d / steps. (Counting the
+/// checks of an empty nu would pass.)
+::testing::AssertionResult NuSampledAlong(const std::vector<UncertaintyAlongPush>& nu, double distance, int steps) {
+  if (nu.size() != static_cast<std::size_t>(steps) + 1) {
+    return ::testing::AssertionFailure() << "nu has " << nu.size() << " samples, not " << steps + 1;
+  }
+  for (int k = 0; k <= steps; ++k) {
+    if (std::abs(nu[k].travel - k * distance / steps) > 1e-12 || nu[k].region.IsEmpty()) {
+      return ::testing::AssertionFailure() << "nu sample " << k << " at travel " << nu[k].travel
+                                           << (nu[k].region.IsEmpty() ? " is empty" : " is misplaced");
+    }
+  }
+  return ::testing::AssertionSuccess();
+}
+
 // nu along a push-grasp (shrinking capture regions, grown by their certified gap) holds every
 // simulated pose of objects starting in U, at every sampled travel and parameter extreme.
 TEST(CaptureSoundnessTest, CylinderNuHoldsSimulatedPosesAlongThePush) {
@@ -180,6 +196,7 @@ TEST(CaptureSoundnessTest, CylinderNuHoldsSimulatedPosesAlongThePush) {
   const MinimumPushDistance m = capture.MinimumDistance(u, 0.5);
   ASSERT_TRUE(m.possible) << m.reason;
   const std::vector<UncertaintyAlongPush> nu = capture.UncertaintyDuringPush(m.distance, 10);
+  ASSERT_TRUE(NuSampledAlong(nu, m.distance, 10));
   const PusherProfile profile = hand.PushGraspProfile(0.16);
   std::mt19937_64 rng(14);
   int checked = 0, outside = 0;
@@ -199,8 +216,8 @@ TEST(CaptureSoundnessTest, CylinderNuHoldsSimulatedPosesAlongThePush) {
   EXPECT_EQ(outside, 0);
 }
 
-// A sweep keeps every pose of its capture region in front of the surface, and nu along the
-// sweep holds the simulated poses at every sampled travel.
+// A sweep touches every pose of its capture region within d and keeps it in front of the
+// surface, and nu along the sweep holds the simulated poses at every sampled travel.
 TEST(CaptureSoundnessTest, CylinderSweepPosesStayInFrontAndInsideNu) {
   const ObjectShape can = ObjectShape::Cylinder(0.033, 0.12);
   const PushParameterRanges ranges = PushParameterRanges::Defaults(can);
@@ -213,6 +230,7 @@ TEST(CaptureSoundnessTest, CylinderSweepPosesStayInFrontAndInsideNu) {
   const SlicedRegion u = SlicedRegion::FullCircle(PolygonSet::Disk({0.02, 0.09}, 0.02, 32, Bound::kOuter));
   ASSERT_TRUE(region.Contains(u));
   const std::vector<UncertaintyAlongPush> nu = sweep.UncertaintyDuring(u, d, 12);
+  ASSERT_TRUE(NuSampledAlong(nu, d, 12));
   std::mt19937_64 rng(13);
   int failures = 0;
   std::string first_failure;
@@ -221,8 +239,12 @@ TEST(CaptureSoundnessTest, CylinderSweepPosesStayInFrontAndInsideNu) {
       SimulationOptions options;
       options.max_travel = d;
       const SimulationResult r = SimulatePush(can, {0, pose.x, pose.y, pose.theta}, profile, params, options);
-      const bool in_front = r.outcome == PushOutcome::kMaxTravel && std::abs(r.final_pose.x - pose.x) < 1e-6;
-      if (!in_front && failures++ == 0) first_failure = ToString(r.outcome);
+      // Touched within d (as the box version requires), still pushed at d, and not moved sideways.
+      const bool kept = r.outcome == PushOutcome::kMaxTravel && r.first_contact_travel <= d &&
+                        std::abs(r.final_pose.x - pose.x) < 1e-6;
+      if (!kept && failures++ == 0) {
+        first_failure = ToString(r.outcome) + ", first contact at " + std::to_string(r.first_contact_travel);
+      }
     }
   }
   EXPECT_EQ(failures, 0) << first_failure;
@@ -298,6 +320,7 @@ TEST(CaptureSoundnessTest, BoxSweepNuHoldsSimulatedPosesAlongTheSweep) {
   const SlicedRegion u({{theta, PolygonSet::Disk({0.02, 0.12}, 0.015, 32, Bound::kOuter)}});
   ASSERT_TRUE(sweep.RegionOver(d, theta).region.Contains(u));
   const std::vector<UncertaintyAlongPush> nu = sweep.UncertaintyDuring(u, d, 10);
+  ASSERT_TRUE(NuSampledAlong(nu, d, 10));
   const PusherProfile profile = hand.SweepProfile(0.16);
   std::mt19937_64 rng(16);
   int checked = 0, outside = 0;
@@ -321,53 +344,87 @@ TEST(CaptureSoundnessTest, BoxSweepNuHoldsSimulatedPosesAlongTheSweep) {
   EXPECT_EQ(outside, 0) << first;
 }
 
-/// Area of the true capture set on one slice, estimated on a dense lateral grid: a column at x is
-/// captured for y from the highest first contact over the slice (41 orientations; free travel
-/// only, so cheap) up to d + T(x), T the worst capture line over orientations every half
-/// degree (twice as dense as the region's uniform samples) and every extreme.
-double TrueSliceArea(const BoxCapture& tracer, const ObjectShape& shape, const HandGeometry& hand, double aperture,
-                     const ThetaInterval& theta, double distance, double dx) {
+/// The true capture set of a slice, by brute force on a grid of square cells (side h) over
+/// `window`: a cell counts as captured when the start at its centre is, at each of
+/// `orientations` angles spanning the slice (ends included), in front of the hand (a frictionless
+/// probe from 0.3 m further along +y reaches it untouched) and captured within d at every
+/// parameter extreme (SimulatePush, fixed 0.1 mm steps; no tracer, no translation invariance).
+struct GridEstimate {
+  double captured_area = 0;  ///< cells captured
+  double boundary_area = 0;  ///< cells with a 4-neighbour classified differently
+  bool window_edge_captured = false;
+  int cells = 0;
+  int inside_not_captured = 0;  ///< cells whose centre is in `region` but not captured
+};
+
+GridEstimate CapturedGridArea(const ObjectShape& shape, const HandGeometry& hand, double aperture,
+                              const PushParameterRanges& ranges, const ThetaInterval& theta, double distance,
+                              const PolygonSet& region, const geometry::Box2d& window, double h, int orientations) {
   const PusherProfile profile = hand.PushGraspProfile(aperture);
-  const double reach = aperture / 2 + hand.finger_radius + shape.BoundingRadius();
-  const double far = hand.finger_length + shape.BoundingRadius() + 0.01;
+  const double far = 0.3;
   SimulationOptions probe;
   probe.max_travel = far;
+  probe.max_travel_after_contact = 0;
   probe.record_trajectory = false;
-  double area = 0;
-  for (double x = -reach + dx / 2; x < reach; x += dx) {
-    double top = INFINITY;
-    const int orientations = static_cast<int>(std::ceil(theta.Width() / (M_PI / 360))) + 1;
-    for (int k = 0; k < orientations && top > -INFINITY; ++k) {
-      top = std::min(top, tracer.CaptureLine(x, theta.lo + theta.Width() * k / (orientations - 1)));
+  const int nx = static_cast<int>(std::ceil(window.Size().x() / h)), ny = static_cast<int>(std::ceil(window.Size().y() / h));
+  std::vector<char> captured(static_cast<std::size_t>(nx * ny), 0);
+  for (int i = 0; i < nx; ++i) {
+    for (int j = 0; j < ny; ++j) {
+      const double x = window.min.x() + (i + 0.5) * h, y = window.min.y() + (j + 0.5) * h;
+      bool all = true;
+      for (int k = 0; k < orientations && all; ++k) {
+        const double t = theta.lo + theta.Width() * k / (orientations - 1);
+        all = SimulatePush(shape, {0, x, y + far, t}, profile, {0.0, shape.BoundingRadius()}, probe).first_contact_travel >= far &&
+              CheckCaptured(shape, profile, ranges, {x, y, t}, distance, 0.0).empty();
+      }
+      captured[static_cast<std::size_t>(i * ny + j)] = all;
     }
-    if (top == -INFINITY) continue;
-    double bottom = -INFINITY;
-    for (int k = 0; k < 41; ++k) {
-      // A frictionless probe stops at first contact: only first_contact_travel is used.
-      const SimulationResult contact =
-          SimulatePush(shape, {0, x, far, theta.lo + theta.Width() * k / 40}, profile, {0.0, shape.BoundingRadius()}, probe);
-      bottom = std::max(bottom, far - contact.first_contact_travel);
-    }
-    area += std::max(0.0, distance + top - bottom) * dx;
   }
-  return area;
+  GridEstimate g;
+  g.cells = nx * ny;
+  const auto at = [&](int i, int j) { return captured[static_cast<std::size_t>(i * ny + j)] != 0; };
+  for (int i = 0; i < nx; ++i) {
+    for (int j = 0; j < ny; ++j) {
+      g.captured_area += at(i, j) * h * h;
+      g.inside_not_captured += !at(i, j) && region.ContainsPoint(window.min + Vec2((i + 0.5) * h, (j + 0.5) * h));
+      const bool edge = i == 0 || j == 0 || i == nx - 1 || j == ny - 1;
+      g.window_edge_captured |= edge && at(i, j);
+      const bool differs = (i > 0 && at(i - 1, j) != at(i, j)) || (i + 1 < nx && at(i + 1, j) != at(i, j)) ||
+                           (j > 0 && at(i, j - 1) != at(i, j)) || (j + 1 < ny && at(i, j + 1) != at(i, j));
+      g.boundary_area += differs * h * h;
+    }
+  }
+  return g;
 }
 
-TEST(CaptureTightnessTest, BoxRegionsCoverAtLeast85PercentOfTheTrueSet) {
+// The traced box region on a narrow slice against the brute-force grid of CapturedGridArea.
+// What the estimate bounds: sampling only `orientations` angles can only enlarge the set (fewer
+// constraints), and a cell's centre decides it, so the true slab set (captured at every theta of
+// the slice) lies inside the captured cells plus the boundary cells, up to features thinner than
+// a cell. Hence an inner region has area <= captured + boundary, and the ratio to the captured
+// area measures tightness (the tracer keeps 1 mm in y and the simulator's error below its
+// samples: about 2 mm of height over a region some 4 cm wide). Cost: about 12 s of CPU time
+// (Release; 1.5 mm cells, a 1.1 degree slice, the two traces included).
+TEST(CaptureTightnessTest, BoxRegionsCoverAtLeast85PercentOfABruteForceGrid) {
   const ObjectShape box = ObjectShape::Box(0.10, 0.06, 0.20);
   const PushParameterRanges ranges = PushParameterRanges::Defaults(box);
-  for (const Case& c : {Case{0.16, 0.12, {0.01, M_PI / 18 - 0.01}}, Case{0.24, 0.12, {7 * M_PI / 18 + 0.01, 8 * M_PI / 18 - 0.01}}}) {
-    const PushGraspCapture capture(box, Hand(), c.aperture, ranges);
-    const CaptureRegion region = capture.RegionOver(c.distance, c.theta);
-    ASSERT_EQ(region.region.slices().size(), 1u);
+  const double h = 1.5e-3, margin = 6e-3;
+  for (const Case& c : {Case{0.16, 0.08, {0.02, 0.04}}, Case{0.24, 0.10, {1.30, 1.32}}}) {
     const BoxCapture tracer(box, Hand(), c.aperture, ranges);
-    const ThetaInterval slice = region.region.slices()[0].theta;
-    const double truth = TrueSliceArea(tracer, box, Hand(), c.aperture, slice, c.distance, 5e-4);
-    const double ratio = region.region.slices()[0].xy.Area() / truth;
-    std::cout << "box aperture " << c.aperture << " slice [" << slice.lo << ", " << slice.hi
-              << "]: area ratio " << ratio << "\n";
+    const PolygonSet region = tracer.SliceRegion(tracer.Trace(c.theta), tracer.FrontRegion(c.theta), c.distance);
+    ASSERT_FALSE(region.IsEmpty());
+    geometry::Box2d window = region.Bounds();
+    window.Extend(window.min - Vec2(margin, margin));
+    window.Extend(window.max + Vec2(margin, margin));
+    const GridEstimate grid = CapturedGridArea(box, Hand(), c.aperture, ranges, c.theta, c.distance, region, window, h, 3);
+    const double ratio = region.Area() / grid.captured_area;
+    std::cout << "box aperture " << c.aperture << " slice [" << c.theta.lo << ", " << c.theta.hi << "]: area "
+              << region.Area() * 1e4 << " cm2, grid " << grid.captured_area * 1e4 << " cm2 (+" << grid.boundary_area * 1e4
+              << " cm2 boundary cells, " << grid.cells << " cells), ratio " << ratio << "\n";
+    EXPECT_FALSE(grid.window_edge_captured) << "the true set reaches the window's edge: widen it";
+    EXPECT_EQ(grid.inside_not_captured, 0) << "grid cells inside the region that are not captured";
+    EXPECT_LE(region.Area(), grid.captured_area + grid.boundary_area);
     EXPECT_GE(ratio, 0.85);
-    EXPECT_LE(ratio, 1.0 + 1e-9);
   }
 }
 
