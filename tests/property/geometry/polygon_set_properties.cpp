@@ -142,11 +142,20 @@ RC_GTEST_PROP(Minkowski, Monotonicity, ()) {
   RC_ASSERT(bigger.MinkowskiSum(b).Contains(a.MinkowskiSum(b)));
 }
 
-RC_GTEST_PROP(Erosion, ErosionThenDilationStaysInside, ()) {
-  // The morphological opening (P ⊖ K) ⊕ K is a subset of P.
-  const PolygonSet p = *GenPolygonSet(), k = (*GenConvexPolygon(0.2));
-  const PolygonSet eroded = p.ErodedBy(k);
-  RC_ASSERT(p.Contains(eroded.MinkowskiSum(k)));
+// The morphological opening (P ⊖ K) ⊕ K is a subset of P. An empty erosion passes trivially, so
+// the cases are counted (shrink steps included, which only matters once a case fails) and most
+// must have a non-empty erosion.
+TEST(Erosion, ErosionThenDilationStaysInside) {
+  int cases = 0, non_empty = 0;
+  EXPECT_TRUE(rc::check("(P ⊖ K) ⊕ K ⊆ P", [&] {
+    const PolygonSet p = *GenPolygonSet(), k = (*GenConvexPolygon(0.2));
+    const PolygonSet eroded = p.ErodedBy(k);
+    ++cases;
+    non_empty += !eroded.IsEmpty();
+    RC_CLASSIFY(eroded.IsEmpty(), "empty erosion");
+    RC_ASSERT(p.Contains(eroded.MinkowskiSum(k)));
+  }));
+  EXPECT_GE(non_empty, cases / 2) << non_empty << " of " << cases << " erosions are non-empty";
 }
 
 RC_GTEST_PROP(Erosion, ErosionIsTheLargestSetWhoseSumFits, ()) {
