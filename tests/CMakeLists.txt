@@ -85,3 +85,6 @@ target_compile_definitions(planner_unit_tests PRIVATE
   PUSHGRASP_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
   PUSHGRASP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   PUSHGRASP_VERSION="${PROJECT_VERSION}")
+
+# Scene cases with a known outcome, one folder each (tests/regression/README.md).
+add_subdirectory(regression)
