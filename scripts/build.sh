@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Configures and builds pushgrasp. Usage: scripts/build.sh [--sanitize]
 #   default     Release build in build/ (the CLI lands in build/bin/pushgrasp)
-#   --sanitize  AddressSanitizer + UBSan build in build-asan/
+#   --sanitize  AddressSanitizer + UBSan build in build-asan/, with PUSHGRASP_EXPENSIVE_CHECKS
 # Warnings are errors in both, as in CI.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -10,9 +10,11 @@ build_dir=build
 flags=(-DCMAKE_BUILD_TYPE=Release -DPUSHGRASP_WERROR=ON)
 if [ "${1:-}" = "--sanitize" ]; then
   build_dir=build-asan
-  # -O1 keeps CGAL usable under the sanitizers; NDEBUG stays off so CGAL's own checks run too.
+  # -O1 keeps CGAL usable under the sanitizers; NDEBUG stays off so CGAL's own checks run too,
+  # and so do ours: PUSHGRASP_EXPENSIVE_CHECKS (CheckInvariants() after every region operation)
+  # is built and run only here.
   flags=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" -DPUSHGRASP_SANITIZE=ON
-         -DPUSHGRASP_WERROR=ON)
+         -DPUSHGRASP_EXPENSIVE_CHECKS=ON -DPUSHGRASP_WERROR=ON)
 fi
 
 cmake -S . -B "$build_dir" -G Ninja "${flags[@]}" >/dev/null
