@@ -120,14 +120,15 @@ TEST_P(SoundnessTest, UncertaintyOuterHoldsTheEllipsoidNearItsBoundary) {
       if (!u.ContainsPose(q.x(), q.y(), q.z())) ++violations;
       const Slice& s = u.slices()[std::uniform_int_distribution<std::size_t>(0, u.slices().size() - 1)(rng)];
       const double theta = i % 2 ? NearestIn(s.theta, e.theta) : Uniform(rng, s.theta.lo, s.theta.hi);
-      const Vec2 p = PointNearBoundary(Rings(s.xy.ToDoubles()), kShell, rng);
+      const std::vector<Ring2d> rings = Rings(s.xy.ToDoubles());
+      const Vec2 p = PointNearBoundary(rings, kShell, rng);
       if (!TrulyInEllipsoid(shape, e, options, p.x(), p.y(), theta)) continue;
-      ++members;
+      members += BoundaryDistance(rings, p) <= kShell;
       if (!u.ContainsPose(p.x(), p.y(), theta)) ++violations;
     }
   }
   EXPECT_EQ(violations, 0);
-  EXPECT_GE(members, samples / 5) << "too few shell samples in the ellipsoid to test U's boundary";
+  EXPECT_GE(members, samples / 5) << "too few true members within kShell of U's boundary";
 }
 
 TEST_P(SoundnessTest, FootprintSamplesLieInVolumeOuter) {
@@ -234,7 +235,7 @@ bool FootprintFitsAndAvoids(const ObjectShape& shape, const PolygonWithHoles2d& 
 /// Draws kSamples poses uniformly from the region (rejection from its bounding box), and kSamples
 /// from its boundary shell (within kShell of a slice's polygon boundary, theta in the slice), and
 /// counts those in the region for which `truly_inside` fails. Enough shell samples must land in
-/// the region for the shell to be tested.
+/// the region within kShell of its boundary for the shell to be tested.
 template <class Truth>
 void ExpectInnerSamplesTrue(const SlicedRegion& region, std::mt19937_64& rng, Truth truly_inside) {
   const geometry::Box2d box = region.Projection().Bounds();
@@ -252,9 +253,10 @@ void ExpectInnerSamplesTrue(const SlicedRegion& region, std::mt19937_64& rng, Tr
   for (int i = 0; i < kSamples; ++i) {
     const Slice& s = region.slices()[std::uniform_int_distribution<std::size_t>(0, region.slices().size() - 1)(rng)];
     const double theta = Uniform(rng, s.theta.lo, s.theta.hi);
-    const Vec2 p = PointNearBoundary(Rings(s.xy.ToDoubles()), kShell, rng);
+    const std::vector<Ring2d> rings = Rings(s.xy.ToDoubles());
+    const Vec2 p = PointNearBoundary(rings, kShell, rng);
     if (!region.ContainsPose(p.x(), p.y(), theta)) continue;
-    ++shell_inside;
+    shell_inside += BoundaryDistance(rings, p) <= kShell;
     if (!truly_inside(p.x(), p.y(), theta)) ++shell_violations;
   }
   EXPECT_EQ(shell_violations, 0) << "out of " << shell_inside << " shell samples";
