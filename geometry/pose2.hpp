@@ -17,6 +17,10 @@ struct World {};   ///< W: the workspace frame (z up).
 struct Hand {};    ///< H: palm centre, +y the pushing direction, x lateral (push-grasps).
 struct Sweep {};   ///< S: the sweeping surface's frame, +y the sweep direction (HandGeometry::SweepProfile).
 struct Object {};  ///< O: an object's body frame (footprint centred at its origin).
+/// P: a pusher's own frame, moving with it (the push simulator's frame: the pusher is fixed in P
+/// and pushes along +y). For a push-grasp profile it is the hand frame, for a sweep profile the
+/// sweep frame (regions/capture_region.hpp names those identities).
+struct Pusher {};
 }  // namespace frames
 
 /// Wraps an angle to [-pi, pi].

@@ -34,6 +34,12 @@ struct CaptureOptions {
   std::shared_ptr<const BoxCaptureOptions> box;
 };
 
+/// The simulator's pusher frame is the hand frame for the push-grasp profile
+/// (HandGeometry::PushGraspProfile) and the sweep frame for the sweep profile (SweepProfile):
+/// the identities that carry simulated poses (SimulatedPose::X_PO) into capture-region frames.
+inline constexpr geometry::Pose2<frames::Hand, frames::Pusher> kX_HP_PushGrasp{};
+inline constexpr geometry::Pose2<frames::Sweep, frames::Pusher> kX_SP_Sweep{};
+
 /// How a capture region's inner bound is known (README, The soundness invariant).
 enum class CaptureCertainty {
   /// Cylinders: a closed form with certified error bounds; inner under the pushing model.

@@ -50,6 +50,11 @@ class PoseRegion {
   /// The pose (frame F) is in this set: for an inner bound, certainly in the true set; for an
   /// outer bound, possibly.
   bool ContainsPose(double x, double y, double theta) const { return poses_.ContainsPose(x, y, theta); }
+  /// The same for X_FO, the object's pose in this region's frame: a pose in another frame does
+  /// not compile (compose it with the pose of that frame first).
+  bool ContainsPose(const geometry::Pose2<Frame, frames::Object>& X_FO) const {
+    return poses_.ContainsPose(X_FO.x, X_FO.y, X_FO.theta);
+  }
 
   PoseRegion Union(const PoseRegion& other) const { return PoseRegion(poses_.Union(other.poses_)); }
   PoseRegion Intersection(const PoseRegion& other) const { return PoseRegion(poses_.Intersection(other.poses_)); }

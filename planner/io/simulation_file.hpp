@@ -17,14 +17,10 @@
 
 namespace pushgrasp::planner {
 
-namespace frames {
-/// P: the pusher frame of a simulation at push travel 0, origin at the motion's start, +y along
-/// the push direction (regions/mechanics/push_simulator.hpp). At travel s the pusher is at (0, s) in P.
-struct Pusher {};
-}  // namespace frames
-
-using Pose2WP = geometry::Pose2<geometry::frames::World, frames::Pusher>;
-using Pose2PO = geometry::Pose2<frames::Pusher, geometry::frames::Object>;
+/// X_WP is the pose of the pusher frame (geometry::frames::Pusher, which moves with the pusher) at
+/// push travel 0, origin at the motion's start; at travel s the pusher frame is X_WP * (0, s, 0).
+using Pose2WP = geometry::Pose2<geometry::frames::World, geometry::frames::Pusher>;
+using Pose2PO = geometry::Pose2<geometry::frames::Pusher, geometry::frames::Object>;
 
 /// The fraction of the shape's bounding radius used as c for `pressure: point` (a point pressure
 /// means c -> 0, which the limit surface cannot take).

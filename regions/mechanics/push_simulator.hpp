@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "geometry/planar.hpp"
+#include "geometry/pose2.hpp"
 #include "regions/mechanics/contact_geometry.hpp"
 #include "regions/mechanics/hand_profile.hpp"
 #include "regions/mechanics/object_shape.hpp"
@@ -66,7 +67,10 @@ struct SimulationOptions {
 /// An object pose in the pusher frame after a push travel (theta is not wrapped).
 struct SimulatedPose {
   double travel = 0;
-  double x = 0, y = 0, theta = 0;
+  double x = 0, y = 0, theta = 0;  ///< the object's pose in the pusher frame
+
+  /// X_PO: the object frame's pose in the pusher frame (geometry::frames::Pusher).
+  geometry::Pose2<geometry::frames::Pusher, geometry::frames::Object> X_PO() const { return {x, y, theta}; }
 };
 
 enum class PushOutcome {

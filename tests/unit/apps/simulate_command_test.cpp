@@ -112,7 +112,7 @@ void ExpectCompleteJson(const nlohmann::json& j) {
   EXPECT_NEAR(geometry::WrapAngle(rows.back()[3].get<double>()), world.at("theta").get<double>(), 1e-12);
   // The final world pose is the pusher-frame one moved by the pusher frame at that travel.
   const nlohmann::json& X_WP = j.at("pusher_frame");
-  const geometry::Pose2<geometry::frames::World, planner::frames::Pusher> pusher{
+  const geometry::Pose2<geometry::frames::World, geometry::frames::Pusher> pusher{
       X_WP.at("x").get<double>(), X_WP.at("y").get<double>(), X_WP.at("theta").get<double>()};
   const nlohmann::json& in_P = final_pose.at("pusher_frame");
   const double travel = final_pose.at("travel").get<double>();

@@ -209,7 +209,7 @@ TEST(CaptureSoundnessTest, CylinderNuHoldsSimulatedPosesAlongThePush) {
       for (const auto& step : nu) {
         const SimulatedPose at = PoseAt(r, pose, step.travel);
         ++checked;
-        outside += !step.region.ContainsPose(at.x, at.y, at.theta);
+        outside += !step.region.ContainsPose(kX_HP_PushGrasp * at.X_PO());
       }
     }
   }
@@ -257,7 +257,7 @@ TEST(CaptureSoundnessTest, CylinderSweepPosesStayInFrontAndInsideNu) {
     for (const auto& step : nu) {
       const SimulatedPose at = PoseAt(r, pose, step.travel);
       ++checked;
-      outside += !step.region.ContainsPose(at.x, at.y, at.theta);
+      outside += !step.region.ContainsPose(kX_SP_Sweep * at.X_PO());
     }
   }
   EXPECT_EQ(checked, 300 * static_cast<int>(nu.size()));
@@ -334,7 +334,7 @@ TEST(CaptureSoundnessTest, BoxSweepNuHoldsSimulatedPosesAlongTheSweep) {
       for (const auto& step : nu) {
         const SimulatedPose at = PoseAt(r, pose, step.travel);
         ++checked;
-        if (!step.region.ContainsPose(at.x, at.y, at.theta) && outside++ == 0) {
+        if (!step.region.ContainsPose(kX_SP_Sweep * at.X_PO()) && outside++ == 0) {
           first = "travel " + std::to_string(step.travel) + ": (" + std::to_string(at.x) + ", " + std::to_string(at.y) +
                   ", " + std::to_string(at.theta) + ")";
         }

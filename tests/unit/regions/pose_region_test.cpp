@@ -9,6 +9,7 @@
 #include <type_traits>
 #include <utility>
 
+#include "regions/capture_region.hpp"
 #include "support/sampling.hpp"
 
 namespace pushgrasp::regions {
@@ -50,6 +51,12 @@ static_assert(!ChangesFrameBy<OuterH, Pose2<frames::Hand, frames::World>>, "X_WH
 static_assert(!ChangesFrameBy<OuterH, Pose2<frames::World, frames::Sweep>>);
 static_assert(std::is_same_v<decltype(std::declval<OuterH>().ChangedFrame(Pose2<frames::World, frames::Hand>{})),
                              OuterW>);
+// Membership of a typed pose needs the pose of the object in the region's own frame.
+template <class R, class Pose>
+concept HoldsPose = requires(const R& r, const Pose& X) { r.ContainsPose(X); };
+static_assert(HoldsPose<OuterH, Pose2<frames::Hand, frames::Object>>);
+static_assert(!HoldsPose<OuterH, Pose2<frames::Pusher, frames::Object>>, "a simulated pose needs X_HP first");
+static_assert(HoldsPose<OuterH, decltype(kX_HP_PushGrasp * Pose2<frames::Pusher, frames::Object>{})>);
 // Only outer bounds grow by a swept footprint (an outer bound of the covered area).
 template <class R>
 concept SweepsFootprint = requires(const R& r) { r.SweptFootprintSumOuter(PolygonSet(), false); };
