@@ -148,6 +148,14 @@ Json CertaintyJson(regions::CaptureCertainty certainty, const std::optional<regi
           {"margin", tracing->Margin()}};
 }
 
+/// One line for people: how the region's inner bound is known.
+std::string CertaintyText(regions::CaptureCertainty certainty, const std::optional<regions::TracingTolerance>& tracing) {
+  if (certainty == regions::CaptureCertainty::kCertified || !tracing) return "certified (closed form, under the model)";
+  return "traced under the model (x " + General(tracing->x_resolution * 1e3) + " mm, theta samples " +
+         General(tracing->theta_spacing * 180 / M_PI) + " deg apart), shrunk by " + General(tracing->Margin() * 1e3) +
+         " mm for decisions";
+}
+
 template <class Frame>
 Json CaptureJson(const CaptureArguments& args, const CaptureSetup& setup, const regions::CaptureRegion<Frame>& capture,
                  const std::vector<Trajectory>& trajectories, double milliseconds, long long simulations) {
@@ -258,6 +266,7 @@ int Report(const CaptureArguments& args, const CaptureSetup& setup_ref, const Ca
   out << (setup->sweep ? "sweep capture region of " : "capture region of ") << setup->shape.Describe() << " by '" << setup->hand.name << "' at aperture "
       << General(args.aperture) << " m, push " << General(args.distance) << " m\n"
       << "  method: " << region.method << "\n"
+      << "  certainty: " << CertaintyText(region.certainty, region.tracing) << "\n"
       << "  " << Count(static_cast<int>(region.region.slices().size()), "slice") << ", measure "
       << General(region.region.Measure()) << " m^2 rad, tolerance " << General(region.tolerance * 1e3) << " mm, "
       << Fixed(milliseconds, 1) << " ms\n"

@@ -78,6 +78,8 @@ TEST_F(CaptureCommandTest, CylinderRegionIsWrittenAsTheLibraryComputesIt) {
   ASSERT_EQ(json["trajectories"].size(), 5u);
   for (const auto& t : json["trajectories"]) EXPECT_EQ(t["outcome"], "captured");
   EXPECT_NE(out_.str().find("closed form"), std::string::npos);
+  EXPECT_NE(out_.str().find("certainty: certified"), std::string::npos) << out_.str();
+  EXPECT_EQ(json["certainty"]["kind"], "certified");
   EXPECT_TRUE(fs::file_size(Svg()) > 1000);
 }
 
