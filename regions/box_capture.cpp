@@ -129,6 +129,10 @@ TracingTolerance BoxCapture::Tolerance() const {
           .theta_margin = ThetaMargin()};
 }
 
+double BoxCapture::Gap() const {
+  return std::max(options_.x_resolution, options_.y_tolerance) + Tolerance().Margin();
+}
+
 double BoxCapture::ThetaMargin() const {
   return options_.theta_margin ? *options_.theta_margin : shape_.BoundingRadius() * options_.theta_step / 2;
 }
@@ -285,7 +289,7 @@ PolygonSet BoxCapture::ContactBandOuter(const ThetaInterval& theta, double toler
 }
 
 PolygonSet BoxCapture::SliceRegion(const CaptureTrace& trace, const PolygonSet& front, double distance) const {
-  const double margin = SimulationMargin(), bottom = -1.0;
+  const double margin = Tolerance().Margin(), bottom = -1.0;
   std::vector<PolygonSet> runs;
   std::size_t i = 0;
   const std::size_t intervals = trace.x.empty() ? 0 : trace.x.size() - 1;

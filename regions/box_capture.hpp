@@ -29,9 +29,9 @@
 ///  - the bottom is exact: poses whose footprint, swept over the slice, lies in front of the
 ///    hand (the hand's C-obstacle swept towards -y, removed with exact polygon operations).
 /// The result is an inner bound up to the stated tolerance (sampling in x and theta, simulator
-/// error). For decisions, the capture-region classes lower T further by a theta margin
-/// (ThetaMargin(): orientations between the traced ones) and say so (CaptureCertainty::kTraced,
-/// TracingTolerance in capture_region.hpp). The soundness test simulates 10,000 poses inside
+/// error). For decisions, SliceRegion lowers T further by a theta margin (ThetaMargin():
+/// orientations between the traced ones), and the capture regions say so (CaptureRegion::tracing,
+/// a TracingTolerance, in capture_region.hpp). The soundness test simulates 10,000 poses inside
 /// with fixed 0.1 mm steps (the tracer's own simulations take adaptive steps, BoxCaptureOptions),
 /// and the counterexample search simulates poses within millimetres of the boundary at
 /// orientations between the traced ones (box_counterexample_test.cpp).
@@ -110,7 +110,8 @@ class BoxCapture {
   CaptureTrace Trace(const ThetaInterval& theta) const;
 
   /// The inner polygon of C(a, d) on the slice of `trace`: front region ∩ staircase under
-  /// d + T. `front` is FrontRegion(trace.theta).
+  /// d + T − Tolerance().Margin() (the simulator's error and the theta margin: what decisions
+  /// use). `front` is FrontRegion(trace.theta).
   PolygonSet SliceRegion(const CaptureTrace& trace, const PolygonSet& front, double distance) const;
 
   /// Inner bound of the positions whose footprint, at every theta of the slice, lies in front
@@ -136,6 +137,9 @@ class BoxCapture {
   double ThetaSpacing() const { return options_.theta_step / 2; }
   /// The resolutions and margins of the traced regions (capture_region.hpp).
   TracingTolerance Tolerance() const;
+  /// Every captured pose lies within this distance of the slice regions (tightness, not
+  /// soundness): the x resolution or the y tolerance, plus the margins.
+  double Gap() const;
   const BoxCaptureOptions& options() const { return options_; }
 
   PushAction action() const { return action_; }

@@ -62,22 +62,16 @@ struct PushGraspCapture::Impl {
       DiskCapture::InnerPolygonResult inner = disk->InnerPolygon(distance, options.tolerance);
       // Inner by the closed form's certified error bounds (disk_capture.hpp).
       result.region = InnerRegion<frames::Hand>(SlicedRegion::FullCircle(std::move(inner.polygon)));
-      result.certainty = CaptureCertainty::kCertified;
       result.tolerance = inner.certified_gap;
       result.method = "closed form (disk sliding round the fingertips at mu_hi, c_hi)";
       return result;
     }
-    // Traced: lowering T by the theta margin is the region of a push shorter by it.
-    const TracingTolerance tracing = box->capture().Tolerance();
+    // Traced, and shrunk by the tracing's margins (BoxCapture::SliceRegion).
     std::vector<Slice> out;
-    for (const ThetaInterval& t : slices) {
-      out.push_back({t, box->Region(t, distance - tracing.theta_margin)});
-    }
+    for (const ThetaInterval& t : slices) out.push_back({t, box->Region(t, distance)});
     result.region = InnerRegion<frames::Hand>(SlicedRegion(std::move(out)));
-    result.certainty = CaptureCertainty::kTraced;
-    result.tracing = tracing;
-    const BoxCaptureOptions& o = box->capture().options();
-    result.tolerance = std::max(o.x_resolution, o.y_tolerance) + tracing.Margin();
+    result.tracing = box->capture().Tolerance();
+    result.tolerance = box->capture().Gap();
     result.method = "boundary tracing with the simulator (worst of the parameter extremes)";
     return result;
   }

@@ -40,16 +40,6 @@ struct CaptureOptions {
 inline constexpr geometry::Pose2<frames::Hand, frames::Pusher> kX_HP_PushGrasp{};
 inline constexpr geometry::Pose2<frames::Sweep, frames::Pusher> kX_SP_Sweep{};
 
-/// How a capture region's inner bound is known (README, The soundness invariant).
-enum class CaptureCertainty {
-  /// Cylinders: a closed form with certified error bounds; inner under the pushing model.
-  kCertified,
-  /// Boxes: traced with the simulator at stated resolutions (TracingTolerance), shrunk by its
-  /// margin before it is returned; inner under the model wherever the tracing resolves the true
-  /// boundary, which the counterexample search near the boundary checks.
-  kTraced,
-};
-
 /// What a traced capture region rests on, and the margin it is shrunk by.
 struct TracingTolerance {
   double x_resolution = 0;    ///< m: lateral samples are at most this far apart where T changes
@@ -67,8 +57,13 @@ template <class Frame>
 struct CaptureRegion {
   /// What decisions use: certified (cylinders), or traced and shrunk by tracing->Margin() (boxes).
   InnerRegion<Frame> region;
-  CaptureCertainty certainty = CaptureCertainty::kCertified;
-  std::optional<TracingTolerance> tracing;  ///< boxes only
+  /// How the inner bound is known (README, The soundness invariant). Empty: certified, a closed
+  /// form with certified error bounds, inner under the pushing model (cylinders). Set: traced
+  /// with the simulator at these resolutions and shrunk by their margin, inner under the model
+  /// wherever the tracing resolves the true boundary, which the counterexample search checks
+  /// (boxes).
+  std::optional<TracingTolerance> tracing;
+  bool Traced() const { return tracing.has_value(); }
   double aperture = 0;
   double distance = 0;
   /// Tightness, not soundness: every captured pose lies within this distance (m) of `region`:

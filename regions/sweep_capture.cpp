@@ -56,7 +56,6 @@ struct SweepCapture::Impl {
         result.region = InnerRegion<frames::Sweep>(SlicedRegion::FullCircle(PolygonSet::Rectangle(
             {Surface().a.x() + kMargin, front + r + kMargin}, {Surface().b.x() - kMargin, front + r + distance - kMargin})));
       }
-      result.certainty = CaptureCertainty::kCertified;
       result.tolerance = 0;
       result.method = "closed form (a disk over a flat face translates with it)";
       return result;
@@ -65,16 +64,14 @@ struct SweepCapture::Impl {
     PUSHGRASP_REQUIRE(distance <= o.max_travel_after_contact,
             "box sweep regions hold for sweeps up to max_travel_after_contact = " +
                 std::to_string(o.max_travel_after_contact) + " m, asked for " + std::to_string(distance) + " m");
-    // Traced: lowering T by the theta margin is the region of a sweep shorter by it.
-    const TracingTolerance tracing = box->capture().Tolerance();
+    // Traced, and shrunk by the tracing's margins (BoxCapture::SliceRegion).
     std::vector<Slice> out;
     for (const ThetaInterval& t : UniformSlicing(options.slices, false)) {
-      if (t.lo <= theta.hi && theta.lo <= t.hi) out.push_back({t, box->Region(t, distance - tracing.theta_margin)});
+      if (t.lo <= theta.hi && theta.lo <= t.hi) out.push_back({t, box->Region(t, distance)});
     }
     result.region = InnerRegion<frames::Sweep>(SlicedRegion(std::move(out)));
-    result.certainty = CaptureCertainty::kTraced;
-    result.tracing = tracing;
-    result.tolerance = std::max(o.x_resolution, o.y_tolerance) + tracing.Margin();
+    result.tracing = box->capture().Tolerance();
+    result.tolerance = box->capture().Gap();
     result.method = "boundary tracing with the simulator (kept on the surface at every parameter extreme)";
     return result;
   }

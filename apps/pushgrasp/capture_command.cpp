@@ -138,8 +138,8 @@ std::vector<Trajectory> SimulateTrajectories(const CaptureSetup& setup, const Ca
 }
 
 /// How the region's inner bound is known, and for traced regions what it rests on.
-Json CertaintyJson(regions::CaptureCertainty certainty, const std::optional<regions::TracingTolerance>& tracing) {
-  if (certainty == regions::CaptureCertainty::kCertified || !tracing) return {{"kind", "certified"}};
+Json CertaintyJson(const std::optional<regions::TracingTolerance>& tracing) {
+  if (!tracing) return {{"kind", "certified"}};
   return {{"kind", "traced"},
           {"x_resolution", tracing->x_resolution},
           {"theta_spacing", tracing->theta_spacing},
@@ -149,8 +149,8 @@ Json CertaintyJson(regions::CaptureCertainty certainty, const std::optional<regi
 }
 
 /// One line for people: how the region's inner bound is known.
-std::string CertaintyText(regions::CaptureCertainty certainty, const std::optional<regions::TracingTolerance>& tracing) {
-  if (certainty == regions::CaptureCertainty::kCertified || !tracing) return "certified (closed form, under the model)";
+std::string CertaintyText(const std::optional<regions::TracingTolerance>& tracing) {
+  if (!tracing) return "certified (closed form, under the model)";
   return "traced under the model (x " + General(tracing->x_resolution * 1e3) + " mm, theta samples " +
          General(tracing->theta_spacing * 180 / M_PI) + " deg apart), shrunk by " + General(tracing->Margin() * 1e3) +
          " mm for decisions";
@@ -189,7 +189,7 @@ Json CaptureJson(const CaptureArguments& args, const CaptureSetup& setup, const 
                           {"cof_offsets", std::move(cofs)}}},
           {"method", capture.method},
           {"bound", "inner"},
-          {"certainty", CertaintyJson(capture.certainty, capture.tracing)},
+          {"certainty", CertaintyJson(capture.tracing)},
           {"tolerance", capture.tolerance},
           {"measure", capture.region.Measure()},
           {"compute_ms", milliseconds},
@@ -248,29 +248,28 @@ geometry::SvgDocument DrawCapture(const CaptureArguments& args, const CaptureSet
 
 /// Computes the region of `capture` (a PushGraspCapture or a SweepCapture), writes and prints it.
 template <class Capture>
-int Report(const CaptureArguments& args, const CaptureSetup& setup_ref, const Capture& capture, std::ostream& out) {
-  const CaptureSetup* setup = &setup_ref;
+int Report(const CaptureArguments& args, const CaptureSetup& setup, const Capture& capture, std::ostream& out) {
   const auto t0 = std::chrono::steady_clock::now();
   const auto region = capture.Region(args.distance);
   const double milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   const long long simulations = capture.Simulations();
   const regions::Slice* slice = DrawnSlice(region.region.Untyped(), args.theta);
-  const std::vector<Trajectory> trajectories = slice ? SimulateTrajectories(*setup, args, *slice) : std::vector<Trajectory>{};
-  const geometry::SvgDocument svg = DrawCapture(args, *setup, region, slice, trajectories);
+  const std::vector<Trajectory> trajectories = slice ? SimulateTrajectories(setup, args, *slice) : std::vector<Trajectory>{};
+  const geometry::SvgDocument svg = DrawCapture(args, setup, region, slice, trajectories);
   const std::vector<OutputFile> files = {
-      {args.json, JsonFileText(CaptureJson(args, *setup, region, trajectories, milliseconds, simulations))},
+      {args.json, JsonFileText(CaptureJson(args, setup, region, trajectories, milliseconds, simulations))},
       {args.svg, svg.ToString()}};
   WriteFilesAtomically(files);
   int captured = 0;
-  for (const Trajectory& t : trajectories) captured += Succeeded(*setup, t.result);
-  out << (setup->sweep ? "sweep capture region of " : "capture region of ") << setup->shape.Describe() << " by '" << setup->hand.name << "' at aperture "
+  for (const Trajectory& t : trajectories) captured += Succeeded(setup, t.result);
+  out << (setup.sweep ? "sweep capture region of " : "capture region of ") << setup.shape.Describe() << " by '" << setup.hand.name << "' at aperture "
       << General(args.aperture) << " m, push " << General(args.distance) << " m\n"
       << "  method: " << region.method << "\n"
-      << "  certainty: " << CertaintyText(region.certainty, region.tracing) << "\n"
+      << "  certainty: " << CertaintyText(region.tracing) << "\n"
       << "  " << Count(static_cast<int>(region.region.slices().size()), "slice") << ", measure "
       << General(region.region.Measure()) << " m^2 rad, tolerance " << General(region.tolerance * 1e3) << " mm, "
       << Fixed(milliseconds, 1) << " ms\n"
-      << (setup->sweep ? "  drawn trajectories kept on the surface: " : "  drawn trajectories captured: ") << captured << " of " << trajectories.size() << "\n";
+      << (setup.sweep ? "  drawn trajectories kept on the surface: " : "  drawn trajectories captured: ") << captured << " of " << trajectories.size() << "\n";
   PrintWritten(files, out);
   return kExitOk;
 }

@@ -28,14 +28,24 @@ inline Eigen::Vector3d InUnitBall(std::mt19937_64& rng, int dim) {
   }
 }
 
+/// Degrees of freedom of the uncertainty ellipsoid of `shape` (uncertainty_region.hpp).
+inline int EllipsoidDof(const mechanics::ObjectShape& shape) { return shape.IsRotationallySymmetric() ? 2 : 3; }
+
+/// The pose at the unit-ball point `u` (dimension EllipsoidDof) of the true ellipsoid scaled by
+/// kShrink; theta is uniform when the shape is rotationally symmetric.
+inline Eigen::Vector3d EllipsoidPose(std::mt19937_64& rng, const mechanics::ObjectShape& shape,
+                                     const regions::PoseGaussian& e, const regions::UncertaintyOptions& o,
+                                     const Eigen::Vector3d& u) {
+  const int dof = EllipsoidDof(shape);
+  const double k = regions::MahalanobisRadius(o.epsilon, dof) * kShrink;
+  const double theta = dof == 3 ? e.theta + k * e.sigma_theta * u.z() : Uniform(rng, -M_PI, M_PI);
+  return {e.x + k * e.sigma_x * u.x(), e.y + k * e.sigma_y * u.y(), theta};
+}
+
 /// A pose (x, y, theta) uniformly distributed in the true uncertainty ellipsoid.
 inline Eigen::Vector3d PoseInEllipsoid(std::mt19937_64& rng, const mechanics::ObjectShape& shape,
                                        const regions::PoseGaussian& e, const regions::UncertaintyOptions& o) {
-  const int dof = shape.IsRotationallySymmetric() ? 2 : 3;
-  const double k = regions::MahalanobisRadius(o.epsilon, dof) * kShrink;
-  const Eigen::Vector3d u = InUnitBall(rng, dof);
-  const double theta = dof == 3 ? e.theta + k * e.sigma_theta * u.z() : Uniform(rng, -M_PI, M_PI);
-  return {e.x + k * e.sigma_x * u.x(), e.y + k * e.sigma_y * u.y(), theta};
+  return EllipsoidPose(rng, shape, e, o, InUnitBall(rng, EllipsoidDof(shape)));
 }
 
 /// A point uniformly distributed on the unit sphere of dimension `dim` (2: the circle, or 3).
@@ -50,11 +60,7 @@ inline Eigen::Vector3d OnUnitSphere(std::mt19937_64& rng, int dim) {
 /// on the true set's boundary, where an outer bound that is slightly too small fails.
 inline Eigen::Vector3d PoseOnEllipsoid(std::mt19937_64& rng, const mechanics::ObjectShape& shape,
                                        const regions::PoseGaussian& e, const regions::UncertaintyOptions& o) {
-  const int dof = shape.IsRotationallySymmetric() ? 2 : 3;
-  const double k = regions::MahalanobisRadius(o.epsilon, dof) * kShrink;
-  const Eigen::Vector3d u = OnUnitSphere(rng, dof);
-  const double theta = dof == 3 ? e.theta + k * e.sigma_theta * u.z() : Uniform(rng, -M_PI, M_PI);
-  return {e.x + k * e.sigma_x * u.x(), e.y + k * e.sigma_y * u.y(), theta};
+  return EllipsoidPose(rng, shape, e, o, OnUnitSphere(rng, EllipsoidDof(shape)));
 }
 
 /// A point uniformly distributed in the true footprint (object frame), shrunk by kShrink.

@@ -150,15 +150,14 @@ const ObjectShape kBox = ObjectShape::Box(0.10, 0.06, 0.20);
 /// Searches `region_at(d)`'s slice over `c.theta` for decisions, and the traced region (the one
 /// for d + theta margin, since the margin lowers T), reporting both.
 template <class RegionAt, class Kept>
-void SearchCase(const Case& c, const char* action, RegionAt region_at, const PusherProfile& profile, Kept kept,
+void SearchCase(const Case& c, PushAction action, RegionAt region_at, const PusherProfile& profile, Kept kept,
                 std::mt19937_64& rng) {
   const PushParameterRanges ranges = PushParameterRanges::Defaults(kBox);
   // The tracer the regions were built with (default options), to find each x's worst orientation.
   const BoxCapture tracer(kBox, testing::BarrettLikeHand(), c.aperture, ranges, {},
-                          std::string(action) == "sweep" ? PushAction::kSweep : PushAction::kPushGrasp);
+                          action);
   const auto decided = region_at(c.distance);
-  ASSERT_EQ(decided.certainty, CaptureCertainty::kTraced);
-  ASSERT_TRUE(decided.tracing.has_value());
+  ASSERT_TRUE(decided.Traced());
   const TracingTolerance tracing = *decided.tracing;
   ASSERT_GT(tracing.theta_margin, 0.0);
   const auto traced = region_at(c.distance + tracing.theta_margin);
@@ -177,7 +176,7 @@ void SearchCase(const Case& c, const char* action, RegionAt region_at, const Pus
   const Search as_traced = SimulateStarts(
       StartsBelowTheTop(traced_slice.xy, traced_slice.theta, tracer, n, rng), kBox, profile, ranges,
       c.distance, [&](const SimulationResult& r) { return kept(r, c.distance); });
-  std::cout << action << " a = " << c.aperture << ", d = " << c.distance << ", slice [" << decided_slice.theta.lo
+  std::cout << (action == PushAction::kSweep ? "sweep" : "push-grasp") << " a = " << c.aperture << ", d = " << c.distance << ", slice [" << decided_slice.theta.lo
             << ", " << decided_slice.theta.hi << "]: " << for_decisions.failures << " of " << for_decisions.starts
             << " starts within 3 mm of the top fail (shrunk by " << tracing.theta_margin * 1e3 << " mm); as traced "
             << as_traced.failures << " of " << as_traced.starts << "\n";
@@ -194,7 +193,7 @@ TEST(BoxCounterexampleSearch, PushGraspRegionsHoldNearTheirBoundaryBetweenTraced
                         Case{0.24, 0.12, {1.23, 1.38}}}) {
     const PushGraspCapture capture(kBox, hand, c.aperture, ranges);
     SearchCase(
-        c, "push-grasp", [&](double d) { return capture.RegionOver(d, c.theta); }, hand.PushGraspProfile(c.aperture),
+        c, PushAction::kPushGrasp, [&](double d) { return capture.RegionOver(d, c.theta); }, hand.PushGraspProfile(c.aperture),
         [](const SimulationResult& r, double d) {
           return r.outcome == PushOutcome::kCaptured && r.capture_travel <= d;
         },
@@ -208,7 +207,7 @@ TEST(BoxCounterexampleSearch, SweepRegionsHoldNearTheirBoundaryBetweenTracedOrie
   std::mt19937_64 rng(92);
   const Case c{0.16, 0.12, {0.54, 0.68}};
   SearchCase(
-      c, "sweep", [&](double d) { return sweep.RegionOver(d, c.theta); }, hand.SweepProfile(0.16),
+      c, PushAction::kSweep, [&](double d) { return sweep.RegionOver(d, c.theta); }, hand.SweepProfile(0.16),
       [](const SimulationResult& r, double d) {
         return r.outcome == PushOutcome::kMaxTravel && r.first_contact_travel <= d;
       },

@@ -128,7 +128,7 @@ TEST(CaptureRegionTest, DirectGraspSamplesFitBetweenTheFingers) {
 
 // The planner evaluates directions in parallel: queries from several threads on one capture
 // object trace each slice once and agree with a serial evaluation.
-TEST(CaptureRegionTest, ConcurrentBoxQueriesTraceEachSliceOnceAndAgreeWithSerial) {
+TEST(CaptureRegionTest, ConcurrentBoxQueriesAgreeWithSerialAndKeepOneTracePerSlice) {
   const ObjectShape box = ObjectShape::Box(0.10, 0.06, 0.20);
   const PushParameterRanges ranges = PushParameterRanges::Defaults(box);
   // Coarse tracing: this tests sharing, not accuracy.
@@ -164,7 +164,7 @@ TEST(CaptureRegionTest, ConcurrentBoxQueriesTraceEachSliceOnceAndAgreeWithSerial
       EXPECT_EQ(measured[i][k], expected[which]) << "thread " << i << ", slice " << which;
     }
   }
-  EXPECT_EQ(shared.Simulations(), serial.Simulations()) << "each slice traced once";
+  EXPECT_EQ(shared.Simulations(), serial.Simulations()) << "one cached trace per slice";
 }
 
 }  // namespace

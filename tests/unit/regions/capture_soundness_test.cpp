@@ -412,8 +412,7 @@ TEST(CaptureTightnessTest, BoxRegionsCoverAtLeast85PercentOfABruteForceGrid) {
   const double h = 1.5e-3, margin = 6e-3;
   for (const Case& c : {Case{0.16, 0.08, {0.02, 0.04}}, Case{0.24, 0.10, {1.30, 1.32}}}) {
     const BoxCapture tracer(box, Hand(), c.aperture, ranges);
-    const PolygonSet region = tracer.SliceRegion(tracer.Trace(c.theta), tracer.FrontRegion(c.theta), c.distance - tracer.ThetaMargin());
-    // (the region decisions use: the traced one shrunk by the theta margin, as PushGraspCapture does)
+    const PolygonSet region = tracer.SliceRegion(tracer.Trace(c.theta), tracer.FrontRegion(c.theta), c.distance);
     ASSERT_FALSE(region.IsEmpty());
     geometry::Box2d window = region.Bounds();
     window.Extend(window.min - Vec2(margin, margin));

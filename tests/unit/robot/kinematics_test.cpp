@@ -115,7 +115,7 @@ TEST(KinematicsTest, ChainsThatDoNotExistAreRefusedWithTheirNames) {
     try {
       KinematicChain chain(model, base, tool);
     } catch (const ContractViolation& e) {
-      EXPECT_TRUE(e.file().ends_with("robot/kinematics.cpp")) << "contract violations name their source file: " << e.file();
+      EXPECT_EQ(e.file(), "robot/kinematics.cpp") << "contract violations name their source file";
       EXPECT_GT(e.line(), 0);
       return e.message();
     }
