@@ -49,7 +49,10 @@ if(PUSHGRASP_SANITIZE)
   # GCC 12 issues -Wmaybe-uninitialized false positives under ASan at -O1 (seen in std::regex
   # and in CGAL's arrangements); the Release build keeps the warning.
   add_compile_options(-fsanitize=address,undefined -fno-sanitize=vptr -fno-omit-frame-pointer
-                      -fno-sanitize-recover=undefined -Wno-maybe-uninitialized)
+                      -fno-sanitize-recover=undefined)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
   add_link_options(-fsanitize=address,undefined -fno-sanitize=vptr)
 endif()
 if(PUSHGRASP_EXPENSIVE_CHECKS)

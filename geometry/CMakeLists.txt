@@ -9,6 +9,7 @@ add_library(pushgrasp_geometry
   exact_predicates.cpp       # orientation signs on doubles, exactly (Shewchuk's expansions)
   triangle_intersection.cpp  # closed triangle-triangle and point-on-triangle tests
   mesh_queries.cpp           # point in solid, containment representatives, the penetration oracle
+  errors/input_file.cpp      # reading untrusted files: regular files only, size limits
 )
 add_library(pushgrasp::geometry ALIAS pushgrasp_geometry)
 target_include_directories(pushgrasp_geometry PUBLIC ${PROJECT_SOURCE_DIR})

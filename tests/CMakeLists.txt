@@ -89,3 +89,11 @@ target_compile_definitions(planner_unit_tests PRIVATE
 
 # Scene cases with a known outcome, one folder each (tests/regression/README.md).
 add_subdirectory(regression)
+
+# The bad-input corpus (tests/data/bad/README.md): every case refused with exactly its message.
+pushgrasp_test(corpus_tests
+  SOURCES unit/corpus/bad_input_corpus_test.cpp
+  LIBS pushgrasp::planner_io pushgrasp::robot pushgrasp_cli)
+target_compile_definitions(corpus_tests PRIVATE
+  PUSHGRASP_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+  PUSHGRASP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "geometry/errors/contract.hpp"
+#include "geometry/errors/input_file.hpp"
 #include "planner/io/internal/yaml_reader.hpp"
 
 namespace pushgrasp::planner {
@@ -156,7 +157,7 @@ mechanics::HandGeometry ParseHand(const std::string& text, const std::string& fi
 }
 
 mechanics::HandGeometry LoadHand(const std::string& path) {
-  return ParseHand(yaml::ReadInputFile(path, "hand file", kMaxHandFileBytes), path);
+  return ParseHand(ReadInputFile(path, "hand file", kMaxHandFileBytes), path);
 }
 
 }  // namespace pushgrasp::planner

@@ -8,6 +8,7 @@
 
 #include "geometry/errors/contract.hpp"
 #include "planner/io/hand_file.hpp"
+#include "geometry/errors/input_file.hpp"
 #include "planner/io/internal/yaml_reader.hpp"
 #include "robot/urdf_loader.hpp"
 
@@ -88,7 +89,7 @@ RobotDescription ParseRobotDescription(const std::string& text, const std::strin
 
 LoadedRobot LoadRobot(const std::string& path) {
   Marks marks;
-  RobotDescription description = Parse(yaml::ReadInputFile(path, "robot description file", kMaxRobotFileBytes), path,
+  RobotDescription description = Parse(ReadInputFile(path, "robot description file", kMaxRobotFileBytes), path,
                                        std::filesystem::path(path).parent_path(), &marks);
   robot::LoadedRobot urdf = robot::LoadUrdf(description.urdf, description.packages);
   std::optional<robot::KinematicChain> chain;

@@ -12,6 +12,7 @@
 #include "geometry/errors/invalid_geometry.hpp"
 #include "geometry/pose2.hpp"
 #include "geometry/rigid_transform.hpp"
+#include "geometry/errors/input_file.hpp"
 #include "planner/io/internal/yaml_reader.hpp"
 
 namespace pushgrasp::planner {
@@ -417,7 +418,7 @@ Scene ParseScene(const std::string& yaml_text, const std::string& file_name) {
 }
 
 Scene LoadScene(const std::string& path) {
-  return ParseScene(yaml::ReadInputFile(path, "scene file", kMaxSceneFileBytes), path);
+  return ParseScene(ReadInputFile(path, "scene file", kMaxSceneFileBytes), path);
 }
 
 }  // namespace pushgrasp::planner

@@ -11,6 +11,7 @@
 
 #include "geometry/errors/contract.hpp"
 #include "planner/io/hand_file.hpp"
+#include "geometry/errors/input_file.hpp"
 #include "planner/io/internal/yaml_reader.hpp"
 
 namespace pushgrasp::planner {
@@ -447,7 +448,7 @@ Simulation ParseSimulation(const std::string& text, const std::string& file_name
 }
 
 Simulation LoadSimulation(const std::string& path) {
-  return ParseSimulation(yaml::ReadInputFile(path, "simulation file", kMaxSimulationFileBytes), path);
+  return ParseSimulation(ReadInputFile(path, "simulation file", kMaxSimulationFileBytes), path);
 }
 
 }  // namespace pushgrasp::planner

@@ -1,13 +1,9 @@
 #include "planner/io/internal/yaml_reader.hpp"
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
-#include <cstring>
-#include <filesystem>
-#include <fstream>
 #include <sstream>
 #include <utility>
 
@@ -273,30 +269,6 @@ YAML::Node ParseDocument(const std::string& text, const std::string& file_name, 
   return root;
 }
 
-std::string ReadInputFile(const std::string& path, const std::string& what, std::size_t max_bytes) {
-  const auto fail = [&](const std::string& message) { return InputError({Diagnostic{path, 0, 0, message}}); };
-  std::error_code error;
-  if (std::filesystem::is_directory(path, error)) throw fail("cannot read the " + what + ": it is a directory");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    const int code = errno;
-    throw fail("cannot open the " + what + ": " + std::strerror(code));
-  }
-  std::string text;
-  std::vector<char> buffer(1 << 16);
-  while (in) {
-    in.read(buffer.data(), static_cast<std::streamsize>(buffer.size()));
-    text.append(buffer.data(), static_cast<std::size_t>(in.gcount()));
-    if (text.size() > max_bytes) {
-      throw fail("the " + what + " is larger than " + std::to_string(max_bytes >> 20) + " MiB");
-    }
-  }
-  if (in.bad()) {
-    const int code = errno;
-    throw fail("cannot read the " + what + ": " + std::strerror(code));
-  }
-  return text;
-}
 
 std::optional<mechanics::ObjectShape> ParseShape(Reader& reader, const MapFields& fields) {
   const std::optional<Field> type = fields.Required("type");

@@ -2,7 +2,7 @@
 /// Internal to planner/ (not a public header: it includes yaml-cpp, which the library links
 /// PRIVATE). The machinery the YAML loaders (scene files, hand files) share to turn a document
 /// into located diagnostics: typed reads that report what is wrong, maps whose unknown,
-/// misspelt and duplicate keys are reported, and file reading with the loaders' common limits.
+/// misspelt and duplicate keys are reported. Files are read by geometry/errors/input_file.hpp.
 
 #include <yaml-cpp/yaml.h>
 
@@ -132,11 +132,6 @@ class MapFields {
 /// no content ("the <what> is empty", no location; e.g. what = "scene file"). The root returned
 /// is defined and not null.
 YAML::Node ParseDocument(const std::string& text, const std::string& file_name, const std::string& what);
-
-/// The contents of the file at `path`. Throws InputError (one diagnostic naming
-/// `path`, no location) when it is a directory, cannot be opened or read, or exceeds
-/// `max_bytes` ("the <what> is larger than N MiB", N = max_bytes / 2^20).
-std::string ReadInputFile(const std::string& path, const std::string& what, std::size_t max_bytes);
 
 /// A MoveIt SolidPrimitive among `fields`: `type` (box or cylinder) and `dimensions` (box: x, y,
 /// z; cylinder: height, radius), every size > 0. Reports what is wrong and returns nullopt.
