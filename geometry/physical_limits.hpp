@@ -36,4 +36,28 @@ inline constexpr double kMaxPushDistance = 1.0;
 /// Vertices of a support polygon: the exact region operations are polynomial in this.
 inline constexpr int kMaxSupportVertices = 1000;
 
+// ---- Robots: URDFs and collision meshes (robot/urdf_loader.hpp) ----
+
+/// Lengths in a robot description (m): box sides, cylinder and sphere sizes, and the thickness of
+/// a collision mesh are at least kMinRobotSize (a tenth of a millimetre: thinner is a modelling
+/// error, and flat geometry has no inside to collide with); origins, prismatic joint limits and
+/// how far a collision mesh reaches from its frame are at most kMaxRobotLength in magnitude.
+inline constexpr double kMinRobotSize = 1e-4;
+inline constexpr double kMaxRobotLength = 10.0;
+
+/// Magnitude of a <mesh scale> factor (a negative factor mirrors the mesh): from micrometre-scaled
+/// files to a million-fold enlargement, beyond which the scale is a typo.
+inline constexpr double kMinMeshScale = 1e-6;
+inline constexpr double kMaxMeshScale = 1e6;
+
+/// Joint velocity limits (rad/s or m/s): the check resolution of trajectories divides by them.
+inline constexpr double kMaxJointVelocity = 1e3;
+
+/// Magnitude of a mimic joint's multiplier.
+inline constexpr double kMaxMimicMultiplier = 1e3;
+
+/// Norm of a joint axis before it is normalised.
+inline constexpr double kMinAxisNorm = 1e-9;
+inline constexpr double kMaxAxisNorm = 1e9;
+
 }  // namespace pushgrasp::limits
