@@ -20,6 +20,7 @@ add_library(pushgrasp_robot
   package_paths.cpp      # package:// URIs and relative mesh paths
   mesh_loader.cpp        # assimp
   primitive_meshes.cpp   # box, cylinder, sphere collision geometry
+  internal/urdf_xml_check.cpp  # the strict XML pass: the accepted URDF subset, every number
   urdf_loader.cpp        # tinyxml2 (located errors) + urdfdom (the model)
   kinematics.cpp         # chains, FK, Jacobians
   inverse_kinematics.cpp # damped least squares, Cartesian paths

@@ -1,9 +1,9 @@
 #include "robot/package_paths.hpp"
 
-#include <fstream>
-#include <regex>
-#include <sstream>
 #include <stdexcept>
+
+#include "geometry/errors/diagnostics.hpp"
+#include "geometry/errors/input_file.hpp"
 
 namespace pushgrasp::robot {
 
@@ -11,17 +11,29 @@ namespace fs = std::filesystem;
 
 namespace {
 
-/// The <name> a package.xml declares, or "" (a missing or unreadable file is not an error here:
-/// the folder is just not that package).
+/// The largest package.xml read.
+constexpr std::size_t kMaxPackageXmlBytes = std::size_t{1} << 20;
+
+/// The <name> a package.xml declares, or "" (a missing, unreadable or oversized file, or a FIFO,
+/// is not an error here: the folder is just not that package).
 std::string DeclaredPackageName(const fs::path& package_xml) {
-  std::ifstream in(package_xml);
-  if (!in) return "";
-  std::stringstream text;
-  text << in.rdbuf();
-  static const std::regex kName(R"(<name>\s*([^<\s]+)\s*</name>)");
-  std::smatch match;
-  const std::string content = text.str();
-  return std::regex_search(content, match, kName) ? match[1].str() : "";
+  std::error_code ec;
+  if (!fs::exists(package_xml, ec)) return "";
+  std::string content;
+  try {
+    content = ReadInputFile(package_xml.string(), "package.xml", kMaxPackageXmlBytes);
+  } catch (const InputError&) {
+    return "";
+  }
+  // The first <name>...</name>, trimmed (a scan: std::regex recurses per character).
+  const std::size_t open = content.find("<name>");
+  const std::size_t close = open == std::string::npos ? open : content.find("</name>", open);
+  if (close == std::string::npos) return "";
+  const std::string name = content.substr(open + 6, close - open - 6);
+  const std::size_t first = name.find_first_not_of(" \t\r\n"), last = name.find_last_not_of(" \t\r\n");
+  if (first == std::string::npos) return "";
+  const std::string trimmed = name.substr(first, last - first + 1);
+  return trimmed.find_first_of(" \t\r\n<") == std::string::npos ? trimmed : "";
 }
 
 }  // namespace

@@ -168,15 +168,17 @@ TEST_F(UrdfLoaderTest, EachBadInputIsReportedWithFileAndLine) {
       {Edited("<link name=\"tool\"/>", "<link name=tool/>"), "<link name=tool/>", "malformed XML: "},
       {Edited(j1, "<joint name=\"j1\" type=\"revolving\">"), "<joint name=\"j1\"", "joint 'j1': unknown joint type 'revolving'"},
       {Edited(j1, "<joint name=\"j1\" type=\"floating\">"), "<joint name=\"j1\"", "type 'floating' is not supported"},
-      {Edited("cube_mm.obj", "cube_gone.obj"), "cube_gone.obj", "link 'link2' collision: mesh file"},
+      {Edited("cube_mm.obj", "cube_gone.obj"), "cube_gone.obj", "link 'link2' collision: cannot open the mesh file"},
       {Edited("cube_binary.stl\" scale", "not_a_mesh.stl\" scale"), "not_a_mesh.stl", "assimp cannot read mesh"},
       {Edited("package://fixture_meshes/", "package://no_such_package/"), "no_such_package", "unknown package 'no_such_package'"},
-      {Edited("<parent link=\"slider\"/>", "<parent link=\"nowhere\"/>"), "<joint name=\"j4\"", "nowhere"},
+      {Edited("<parent link=\"slider\"/>", "<parent link=\"nowhere\"/>"), "<parent link=\"nowhere\"/>",
+       "joint 'j4' <parent>: link 'nowhere' does not exist"},
       {Edited("<mimic joint=\"finger_a_joint\"", "<mimic joint=\"finger_c_joint\""), "<joint name=\"finger_b_joint\"",
        "mimics 'finger_c_joint', which does not exist"},
-      {Edited("lower=\"-1\" upper=\"1.5\"", "lower=\"1\" upper=\"-1.5\""), "<joint name=\"j2\"", "lower limit above"},
+      {Edited("lower=\"-1\" upper=\"1.5\"", "lower=\"1\" upper=\"-1.5\""), "lower=\"1\" upper=\"-1.5\"",
+       "joint 'j2' <limit>: lower (1) is above upper (-1.5)"},
       {Edited("<box size=\"0.2 0.2 0.1\"/>", "<box size=\"0 0.2 0.1\"/>"), "<box size=\"0 0.2 0.1\"/>",
-       "link 'base' collision: box size x must be finite and > 0, got 0"},
+       "link 'base' <collision> <geometry> <box>: size values must be in [0.0001, 10] m, got 0"},
   };
   for (const Case& c : cases) {
     const std::string errors = Errors(c.text);
@@ -187,7 +189,8 @@ TEST_F(UrdfLoaderTest, EachBadInputIsReportedWithFileAndLine) {
     EXPECT_EQ(errors.find("(requires `"), std::string::npos) << errors;
   }
   const std::string missing = testing::Joined(testing::DiagnosticsOf([&] { LoadUrdf(dir_ / "absent.urdf"); }));
-  EXPECT_NE(missing.find("absent.urdf: error: cannot read the URDF file"), std::string::npos) << missing;
+  EXPECT_NE(missing.find("absent.urdf: error: cannot open the URDF file: No such file or directory"), std::string::npos)
+      << missing;
 }
 
 TEST_F(UrdfLoaderTest, AllMeshProblemsAreReportedTogether) {
@@ -213,7 +216,7 @@ TEST(MeshLoaderTest, UnreadableAndMissingFilesNameThePath) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("not_a_mesh.stl"), std::string::npos) << e.what();
   }
-  EXPECT_THROW(LoadMeshFile(kFixtures / "absent.obj"), std::invalid_argument);
+  EXPECT_THROW(LoadMeshFile(kFixtures / "absent.obj"), InputError);
   EXPECT_THROW(LoadMeshFile(kFixtures / "cube_mm.obj", {1, 0, 1}), std::invalid_argument);
   // A reflecting scale keeps the mesh outward.
   EXPECT_GT(LoadMeshFile(kFixtures / "cube_mm.obj", {-1e-3, 1e-3, 1e-3}).SignedVolume(), 0);

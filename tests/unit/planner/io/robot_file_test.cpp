@@ -74,7 +74,7 @@ TEST_F(RobotFileTest, EachBadInputIsReportedWhereItIs) {
                                  "'bhand_grasp_frame' moves [wam_j1, wam_j2, wam_j3, wam_j4, wam_j5, wam_j6, wam_j7], the "
                                  "file says [wam_j1, wam_j2, wam_j3, wam_j4, wam_j5, wam_j6]"},
       {Edited("chain_joints: [", "chain_joints: 3 #["), "robot.yaml:5:15: error: chain_joints: expected a non-empty sequence"},
-      {Edited("wam/wam7.urdf", "wam/absent.urdf"), "absent.urdf: error: cannot read the URDF file"},
+      {Edited("wam/wam7.urdf", "wam/absent.urdf"), "absent.urdf: error: cannot open the URDF file"},
       {Edited("wam_description: ", "other_name: "), "error: link 'wam_base' collision: unknown package 'wam_description'"},
       {Edited("hand: ", "hand: /nowhere"), "error: cannot open"},
   };
