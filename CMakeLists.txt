@@ -7,6 +7,7 @@ option(PUSHGRASP_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSaniti
 option(PUSHGRASP_EXPENSIVE_CHECKS "Enable CheckInvariants() after every region operation" OFF)
 option(PUSHGRASP_BUILD_TESTS "Build the test suite" ON)
 option(PUSHGRASP_BUILD_BENCH "Build the benchmarks" ON)
+option(PUSHGRASP_FUZZ "Link the fuzz targets with libFuzzer (Clang) and let ctest run them (tests/fuzz)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   # CGAL Boolean operations are ~50x slower unoptimised; default to an optimised build.
@@ -54,6 +55,9 @@ if(PUSHGRASP_SANITIZE)
     add_compile_options(-Wno-maybe-uninitialized)
   endif()
   add_link_options(-fsanitize=address,undefined -fno-sanitize=vptr)
+endif()
+if(PUSHGRASP_FUZZ AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "PUSHGRASP_FUZZ needs Clang (libFuzzer); configure with CXX=clang++-14")
 endif()
 if(PUSHGRASP_EXPENSIVE_CHECKS)
   add_compile_definitions(PUSHGRASP_EXPENSIVE_CHECKS=1)

@@ -57,7 +57,6 @@ double ChainY(const std::vector<Vec2>& chain, double x) {
 DiskCapture::DiskCapture(double radius, const HandGeometry& hand, double aperture, double mu_hi, double c_hi)
     : radius_(radius),
       half_aperture_(aperture / 2),
-      finger_radius_(hand.finger_radius),
       tip_y_(hand.finger_length - hand.finger_radius),
       rho_(radius + hand.finger_radius),
       palm_half_width_(hand.palm_width / 2),

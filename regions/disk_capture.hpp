@@ -73,7 +73,7 @@ class DiskCapture {
   double TravelAfterContactAt(double alpha) const;  // d*(alpha) in band B
   double SlideRateAt(double alpha) const;  // d alpha / ds at alpha (> 0 on (0, pi/2])
 
-  double radius_, half_aperture_, finger_radius_, tip_y_, rho_, palm_half_width_;
+  double radius_, half_aperture_, tip_y_, rho_, palm_half_width_;
   DiskPush push_;
 };
 

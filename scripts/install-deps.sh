@@ -10,6 +10,7 @@ packages=(
   libtbb-dev libboost-filesystem-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   librsvg2-bin
+  clang-14 libclang-rt-14-dev   # the sanitizer build and libFuzzer (tests/fuzz)
 )
 
 missing=()

@@ -92,6 +92,9 @@ target_compile_definitions(planner_unit_tests PRIVATE
 # Scene cases with a known outcome, one folder each (tests/regression/README.md).
 add_subdirectory(regression)
 
+# Fuzz targets for every loader (tests/fuzz/README.md).
+add_subdirectory(fuzz)
+
 # The bad-input corpus (tests/data/bad/README.md): every case refused with exactly its message.
 pushgrasp_test(corpus_tests
   SOURCES unit/corpus/bad_input_corpus_test.cpp
