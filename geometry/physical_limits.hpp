@@ -33,7 +33,25 @@ inline constexpr double kMaxAngle = 1e3;
 /// Push and sweep distances (m).
 inline constexpr double kMaxPushDistance = 1.0;
 
-/// Vertices of a support polygon: the exact region operations are polynomial in this.
-inline constexpr int kMaxSupportVertices = 1000;
+/// Vertices of a support polygon: the exact region operations are polynomial in this (the region
+/// report of data/scenes/box_goal.yaml takes 3.7 s on a 64-vertex table, 6.4 s on 100, 40 s on
+/// 1,000; planner/README.md, "Limits").
+inline constexpr int kMaxSupportVertices = 64;
+
+/// Objects in a scene: the region report unites every other object's volume, and its cost grows
+/// with their number (box_goal's 7 objects repeated to 16: 5.6 s).
+inline constexpr int kMaxSceneObjects = 16;
+
+/// The shortest push or sweep distance (m): below a millimetre a capture region is a sliver on
+/// the palm line, and at 2 nm its certified gap is infinite.
+inline constexpr double kMinPushDistance = 1e-3;
+
+/// Pusher-object friction coefficients: [0, this]. Real ones are below 2; the mechanics are
+/// exact for any finite value, but sqrt(1 + mu^2) overflows near 1e154.
+inline constexpr double kMaxFriction = 10.0;
+
+/// Limit-surface constants c (m): [this, kMaxObjectSize] before the check against the object's
+/// bounding radius; a tenth of the smallest object, below every default (a 1 mm cylinder: 0.33 mm).
+inline constexpr double kMinLimitSurfaceC = 1e-4;
 
 }  // namespace pushgrasp::limits

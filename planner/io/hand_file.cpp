@@ -30,23 +30,13 @@ struct Length {
   std::optional<double> value;
 };
 
-/// A finite number > 0.
-std::optional<double> ReadPositive(Reader& reader, const Field& field) {
-  const std::optional<double> value = reader.ReadNumber(field);
-  if (value && !(*value > 0)) {
-    reader.Error(field, "must be > 0, got " + FormatNumber(*value));
-    return std::nullopt;
-  }
-  return value;
-}
-
 Length ReadLength(Reader& reader, const MapFields& fields, const std::string& key) {
   Length length{fields.Required(key), std::nullopt};
-  if (length.field) length.value = ReadPositive(reader, *length.field);
+  if (length.field) length.value = reader.ReadNumberIn(*length.field, yaml::kHandSize);
   return length;
 }
 
-/// The apertures: a non-empty sequence of lengths, strictly increasing, each within the limits
+/// The apertures: a non-empty sequence of lengths in kHandSize, strictly increasing, each within the limits
 /// HandGeometry::Validate() and PushGraspProfile() put on an aperture (tested only when
 /// finger_radius and palm_width were read). The comparisons are Validate's, operand for operand,
 /// so that a list that passes here passes there.
@@ -68,7 +58,7 @@ std::optional<std::vector<double>> ParseApertures(Reader& reader, const Field& f
   double previous = 0;
   for (std::size_t i = 0; i < field.value.size(); ++i) {
     const Field element = Element(field, i, field.value[i]);
-    const std::optional<double> aperture = ReadPositive(reader, element);
+    const std::optional<double> aperture = reader.ReadNumberIn(element, yaml::kHandSize);
     if (!aperture) {
       ok = false;
       have_previous = false;

@@ -14,7 +14,8 @@ namespace pushgrasp::planner {
 /// Parses a hand description from YAML text. `file_name` is used only to locate diagnostics.
 /// Throws InputError listing every problem found, each located at file:line:column of
 /// the offending node: YAML syntax errors; missing, unknown (a misspelt key is never ignored) or
-/// duplicate fields; values of the wrong type; lengths that are not finite or not > 0; an empty
+/// duplicate fields; values of the wrong type; lengths and apertures that are not finite or
+/// outside [limits::kMinHandSize, limits::kMaxHandSize] (geometry/physical_limits.hpp); an empty
 /// or not strictly increasing aperture list; and the limits of HandGeometry::Validate() that tie
 /// fields together, each reported at the field that breaks it: finger_length > 2 finger_radius
 /// (at finger_length), and every aperture a with 2 finger_radius < a <= palm_width - 2

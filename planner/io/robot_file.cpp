@@ -2,9 +2,12 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cstddef>
+#include <limits>
 #include <optional>
 #include <stdexcept>
 #include <utility>
+#include <vector>
 
 #include "geometry/errors/contract.hpp"
 #include "planner/io/hand_file.hpp"
@@ -23,11 +26,18 @@ using yaml::MapFields;
 using yaml::Reader;
 
 /// The chain's variables as a list for messages: "[a, b, c]".
-std::string Listed(const std::vector<std::string>& names) { return "[" + yaml::JoinNames(names) + "]"; }
+std::string Listed(const std::vector<std::string>& names) {
+  // Appended piece by piece: `"[" + std::string&&` trips GCC 12's bogus -Wrestrict (bug 105329).
+  std::string listed = "[";
+  listed += yaml::JoinNames(names);
+  listed += ']';
+  return listed;
+}
 
-/// Where the fields that later checks refer to are.
+/// The fields that later checks refer to (null marks when absent).
 struct Marks {
   YAML::Mark base_link, tool_link, chain_joints;
+  std::optional<Field> urdf, hand;
 };
 
 RobotDescription Parse(const std::string& text, const std::string& file_name, const std::filesystem::path& folder,
@@ -50,6 +60,8 @@ RobotDescription Parse(const std::string& text, const std::string& file_name, co
   };
   d.name = name("name", nullptr);
   const std::string urdf = name("urdf", nullptr), hand = name("hand", nullptr);
+  marks->urdf = fields.Optional("urdf");
+  marks->hand = fields.Optional("hand");
   d.base_link = name("base_link", &marks->base_link);
   d.tool_link = name("tool_link", &marks->tool_link);
   if (!urdf.empty()) d.urdf = folder / urdf;
@@ -75,10 +87,6 @@ RobotDescription Parse(const std::string& text, const std::string& file_name, co
   return d;
 }
 
-Diagnostic At(const std::string& file, const YAML::Mark& mark, const std::string& message) {
-  return {file, mark.is_null() ? 0 : mark.line + 1, mark.is_null() ? 0 : mark.column + 1, message};
-}
-
 }  // namespace
 
 RobotDescription ParseRobotDescription(const std::string& text, const std::string& file_name,
@@ -91,24 +99,47 @@ LoadedRobot LoadRobot(const std::string& path) {
   Marks marks;
   RobotDescription description = Parse(ReadInputFile(path, "robot description file", kMaxRobotFileBytes), path,
                                        std::filesystem::path(path).parent_path(), &marks);
-  robot::LoadedRobot urdf = robot::LoadUrdf(description.urdf, description.packages);
-  std::optional<robot::KinematicChain> chain;
+  // The URDF and the hand are loaded even when the other fails, so that every problem is told.
+  Reader reader(path);
+  std::vector<Diagnostic> follow;  // the URDF's and the hand file's own, after this file's
+  std::optional<robot::LoadedRobot> urdf;
   try {
-    chain.emplace(urdf.model, description.base_link, description.tool_link);
-  } catch (const ContractViolation& e) {
-    // The chain's contract names the missing link; the user needs that, not our source line.
-    const std::string what = e.message();
-    const bool at_base = what.find("base link") != std::string::npos && what.find("does not exist") != std::string::npos;
-    throw InputError({At(path, at_base ? marks.base_link : marks.tool_link, what + " in " + description.urdf.string())});
+    // The URDF loader opens the file itself: refuse a FIFO or a device before it blocks on one
+    // (its own size limit stays its own).
+    CheckInputFile(description.urdf.string(), "URDF file", std::numeric_limits<std::size_t>::max());
+    urdf.emplace(robot::LoadUrdf(description.urdf, description.packages));
+  } catch (const InputError& e) {
+    reader.ReferencedFileFailed(*marks.urdf, description.urdf.string(), "URDF file", e, follow);
   }
-  if (chain->JointNames() != description.chain_joints) {
-    throw InputError({At(path, marks.chain_joints,
-                         "chain_joints: the URDF's chain from '" + description.base_link + "' to '" +
-                             description.tool_link + "' moves " + Listed(chain->JointNames()) + ", the file says " +
-                             Listed(description.chain_joints))});
+  std::optional<robot::KinematicChain> chain;
+  if (urdf) {
+    try {
+      chain.emplace(urdf->model, description.base_link, description.tool_link);
+    } catch (const ContractViolation& e) {
+      // The chain's contract names the missing link; the user needs that, not our source line.
+      const std::string what = e.message();
+      const bool at_base =
+          what.find("base link") != std::string::npos && what.find("does not exist") != std::string::npos;
+      reader.Error(at_base ? marks.base_link : marks.tool_link, what + " in " + description.urdf.string());
+    }
   }
-  mechanics::HandGeometry hand = LoadHand(description.hand.string());
-  return {std::move(description), std::move(urdf.model), std::move(*chain), std::move(hand), std::move(urdf.warnings)};
+  if (chain && chain->JointNames() != description.chain_joints) {
+    reader.Error(marks.chain_joints, "chain_joints: the URDF's chain from '" + description.base_link + "' to '" +
+                                         description.tool_link + "' moves " + Listed(chain->JointNames()) +
+                                         ", the file says " + Listed(description.chain_joints));
+  }
+  std::optional<mechanics::HandGeometry> hand;
+  try {
+    hand = LoadHand(description.hand.string());
+  } catch (const InputError& e) {
+    reader.ReferencedFileFailed(*marks.hand, description.hand.string(), "hand file", e, follow);
+  }
+  std::vector<Diagnostic> diagnostics = reader.TakeDiagnostics();
+  diagnostics.insert(diagnostics.end(), follow.begin(), follow.end());
+  if (!diagnostics.empty()) throw InputError(std::move(diagnostics));
+  if (!urdf || !chain || !hand) throw std::logic_error("LoadRobot: '" + path + "' lost a value without a diagnostic");
+  return {std::move(description), std::move(urdf->model), std::move(*chain), std::move(*hand),
+          std::move(urdf->warnings)};
 }
 
 }  // namespace pushgrasp::planner

@@ -43,7 +43,10 @@ struct LoadedRobot {
 /// Reads the description at `path`, then its URDF (robot::LoadUrdf), chain and hand. Throws
 /// InputError for every problem, each where it is: in the description file (also a
 /// chain that does not exist, at base_link / tool_link, and chain joints that differ from the
-/// URDF's chain, at chain_joints), in the URDF (file:line) or in the hand file.
+/// URDF's chain, at chain_joints), in the URDF (file:line) or in the hand file. A URDF or hand
+/// file that cannot be read at all (missing, a FIFO, a device, a directory, too large, empty) is
+/// reported at the `urdf` or `hand` field that names it; one with problems inside gets a line
+/// there too, and its own diagnostics follow the description's.
 LoadedRobot LoadRobot(const std::string& path);
 
 /// Robot description files larger than this are rejected unread.

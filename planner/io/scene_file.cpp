@@ -13,7 +13,9 @@
 #include "geometry/pose2.hpp"
 #include "geometry/rigid_transform.hpp"
 #include "geometry/errors/input_file.hpp"
+#include "geometry/physical_limits.hpp"
 #include "planner/io/internal/yaml_reader.hpp"
+#include "planner/io/robot_file.hpp"
 
 namespace pushgrasp::planner {
 
@@ -35,10 +37,6 @@ using yaml::Quoted;
 using yaml::ParseShape;
 using yaml::Reader;
 
-// Limits on option values: beyond them the regions are degenerate or far too costly to build.
-constexpr double kMaxEpsilon = 0.5;
-constexpr int kMaxSlices = 1000;
-
 std::optional<SceneSupport> ParseSupport(Reader& reader, const Field& field) {
   if (!reader.ExpectMap(field)) return std::nullopt;
   const MapFields fields(reader, field, {"name", "height", "polygon"});
@@ -52,7 +50,7 @@ std::optional<SceneSupport> ParseSupport(Reader& reader, const Field& field) {
     ok = false;
   }
   if (const std::optional<Field> height = fields.Required("height")) {
-    const std::optional<double> value = reader.ReadNumber(*height);
+    const std::optional<double> value = reader.ReadNumberIn(*height, yaml::kCoordinate);
     ok = ok && value.has_value();
     if (value) support.height = *value;
   } else {
@@ -64,10 +62,15 @@ std::optional<SceneSupport> ParseSupport(Reader& reader, const Field& field) {
     reader.Error(*polygon, "expected a sequence of [x, y] points, got " + Describe(polygon->value));
     return std::nullopt;
   }
+  if (polygon->value.size() > static_cast<std::size_t>(limits::kMaxSupportVertices)) {
+    reader.Error(*polygon, "at most " + std::to_string(limits::kMaxSupportVertices) + " points, got " +
+                               std::to_string(polygon->value.size()));
+    return std::nullopt;
+  }
   std::size_t i = 0;
   for (const YAML::Node& point : polygon->value) {
     const Field element = Element(*polygon, i++, point);
-    const std::optional<std::vector<double>> xy = reader.ReadNumbers(element);
+    const std::optional<std::vector<double>> xy = reader.ReadNumbersIn(element, yaml::kCoordinate);
     if (xy && xy->size() != 2) {
       reader.Error(element, "expected a point [x, y], got " + CountOfNumbers(xy->size()));
     }
@@ -92,18 +95,17 @@ SceneOptions ParseOptions(Reader& reader, const std::optional<Field>& field) {
   if (!field || !reader.ExpectMap(*field)) return options;
   const MapFields fields(reader, *field, {"epsilon", "uncertainty_slices", "goal_slices"});
   if (const std::optional<Field> epsilon = fields.Optional("epsilon")) {
-    const std::optional<double> value = reader.ReadNumber(*epsilon);
-    if (value && (*value <= 0 || *value > kMaxEpsilon)) {
-      reader.Error(*epsilon, "must be in (0, " + FormatNumber(kMaxEpsilon) + "], got " + FormatNumber(*value));
-    } else if (value) {
+    if (const std::optional<double> value = reader.ReadNumberIn(*epsilon, {kMinEpsilon, kMaxEpsilon})) {
       options.epsilon = *value;
     }
   }
   if (const std::optional<Field> slices = fields.Optional("uncertainty_slices")) {
-    if (const std::optional<int> value = reader.ReadInt(*slices, 1, kMaxSlices)) options.uncertainty_slices = *value;
+    if (const std::optional<int> value = reader.ReadInt(*slices, 1, kMaxUncertaintySlices)) {
+      options.uncertainty_slices = *value;
+    }
   }
   if (const std::optional<Field> slices = fields.Optional("goal_slices")) {
-    if (const std::optional<int> value = reader.ReadInt(*slices, 1, kMaxSlices)) options.goal_slices = *value;
+    if (const std::optional<int> value = reader.ReadInt(*slices, 1, kMaxGoalSlices)) options.goal_slices = *value;
   }
   return options;
 }
@@ -112,7 +114,7 @@ SceneOptions ParseOptions(Reader& reader, const std::optional<Field>& field) {
 /// The pose fields of an object: position (z, if given, must be the support height), and yaw or
 /// a quaternion about z. Returns (x, y, theta).
 std::optional<Vec2> ParsePosition(Reader& reader, const Field& field, const std::optional<double>& support_height) {
-  const std::optional<std::vector<double>> position = reader.ReadNumbers(field);
+  const std::optional<std::vector<double>> position = reader.ReadNumbersIn(field, yaml::kCoordinate);
   if (!position) return std::nullopt;
   if (position->size() != 2 && position->size() != 3) {
     reader.Error(field, "expected [x, y] or [x, y, z], got " + CountOfNumbers(position->size()));
@@ -168,7 +170,7 @@ std::optional<PoseFields> ParsePose(Reader& reader, const Field& field, const st
     reader.Error(field, "give either 'yaw' or 'orientation', not both");
     theta = std::nullopt;
   } else if (yaw) {
-    theta = reader.ReadNumber(*yaw);
+    theta = reader.ReadNumberIn(*yaw, yaml::kAngle);
   } else if (orientation) {
     theta = ParseOrientation(reader, *orientation);
   }
@@ -187,9 +189,11 @@ std::optional<SceneRobot> ParseRobot(Reader& reader, const Field& field, const s
     const std::optional<std::string> path = reader.ReadName(*description);
     if (path) {
       const std::filesystem::path resolved = std::filesystem::path(file_name).parent_path() / *path;
-      std::error_code ec;
-      if (!std::filesystem::is_regular_file(resolved, ec)) {
-        reader.Error(*description, "no robot description file at " + Quoted(resolved.string()));
+      try {
+        CheckInputFile(resolved.string(), "robot description file", kMaxRobotFileBytes);
+      } catch (const InputError& e) {
+        std::vector<Diagnostic> none;  // CheckInputFile's diagnostics have no line
+        reader.ReferencedFileFailed(*description, resolved.string(), "robot description file", e, none);
         ok = false;
       }
       robot.description = resolved.string();
@@ -203,7 +207,7 @@ std::optional<SceneRobot> ParseRobot(Reader& reader, const Field& field, const s
   if (!base || !reader.ExpectMap(*base)) return std::nullopt;
   const MapFields pose(reader, *base, {"position", "yaw", "orientation"});
   if (const std::optional<Field> position = pose.Required("position")) {
-    const std::optional<std::vector<double>> p = reader.ReadNumbers(*position);
+    const std::optional<std::vector<double>> p = reader.ReadNumbersIn(*position, yaml::kCoordinate);
     if (p && p->size() == 3) {
       robot.base.translation() = Eigen::Vector3d((*p)[0], (*p)[1], (*p)[2]);
     } else {
@@ -218,7 +222,7 @@ std::optional<SceneRobot> ParseRobot(Reader& reader, const Field& field, const s
     reader.Error(*base, "give either 'yaw' or 'orientation', not both");
     ok = false;
   } else if (yaw) {
-    const std::optional<double> angle = reader.ReadNumber(*yaw);
+    const std::optional<double> angle = reader.ReadNumberIn(*yaw, yaml::kAngle);
     if (angle) robot.base.linear() = Eigen::AngleAxisd(*angle, Eigen::Vector3d::UnitZ()).toRotationMatrix();
     ok = ok && angle.has_value();
   } else if (orientation) {
@@ -240,7 +244,8 @@ std::optional<SceneRobot> ParseRobot(Reader& reader, const Field& field, const s
   return robot;
 }
 
-/// sigma_x, sigma_y > 0 and sigma_theta >= 0, or the defaults when the field is absent.
+/// sigma_x, sigma_y in kSigmaXy and sigma_theta in kSigmaTheta, or the defaults when the field is
+/// absent.
 std::optional<std::vector<double>> ParseSigma(Reader& reader, const std::optional<Field>& field) {
   if (!field) return std::vector<double>{kDefaultSigmaXy, kDefaultSigmaXy, kDefaultSigmaTheta};
   const std::optional<std::vector<double>> sigma = reader.ReadNumbers(*field);
@@ -250,15 +255,10 @@ std::optional<std::vector<double>> ParseSigma(Reader& reader, const std::optiona
     return std::nullopt;
   }
   bool ok = true;
+  const char* names[] = {"sigma_x", "sigma_y", "sigma_theta"};
   for (std::size_t i = 0; i < 3; ++i) {
-    const double value = (*sigma)[i];
-    const bool bad = i < 2 ? value <= 0 : value < 0;
-    if (bad) {
-      reader.Error(Element(*field, i, field->value[i]),
-                   std::string(i == 0 ? "sigma_x must be > 0" : i == 1 ? "sigma_y must be > 0" : "sigma_theta must be >= 0") +
-                       ", got " + FormatNumber(value));
-      ok = false;
-    }
+    const yaml::Range& range = i < 2 ? yaml::kSigmaXy : yaml::kSigmaTheta;
+    ok = reader.CheckIn(Element(*field, i, field->value[i]), (*sigma)[i], range, names[i]) && ok;
   }
   if (!ok) return std::nullopt;
   return sigma;
@@ -336,10 +336,20 @@ void CheckPlacements(Reader& reader, const SceneSupport& support, const std::vec
   }
 }
 
+/// Whether `objects` can be read as a list of objects: a sequence, not too long.
+bool ObjectsReadable(const Field& field) {
+  return field.value.IsSequence() && field.value.size() <= static_cast<std::size_t>(limits::kMaxSceneObjects);
+}
+
 std::vector<ObjectEntry> ParseObjects(Reader& reader, const Field& field, const std::optional<double>& support_height) {
   std::vector<ObjectEntry> entries;
   if (!field.value.IsSequence()) {
     reader.Error(field, "expected a sequence of objects, got " + Describe(field.value));
+    return entries;
+  }
+  if (!ObjectsReadable(field)) {
+    reader.Error(field, "at most " + std::to_string(limits::kMaxSceneObjects) + " objects, got " +
+                            std::to_string(field.value.size()));
     return entries;
   }
   std::size_t i = 0;
@@ -402,14 +412,15 @@ Scene ParseScene(const std::string& yaml_text, const std::string& file_name) {
   if (support) CheckPlacements(reader, *support, entries);
 
   if (const std::optional<Field> goal = fields.Required("goal")) {
-    const bool objects_readable = objects_field && objects_field->value.IsSequence();
+    const bool objects_readable = objects_field && ObjectsReadable(*objects_field);
     scene.goal_object = ParseGoal(reader, *goal, entries, objects_readable).value_or("");
   }
 
   std::vector<Diagnostic> diagnostics = reader.TakeDiagnostics();
   if (!diagnostics.empty()) throw InputError(std::move(diagnostics));
   // Every parser above reports before giving up on a value, so nothing can be missing here.
-  const bool complete = support && std::all_of(entries.begin(), entries.end(),
+  const bool complete = support && objects_field && ObjectsReadable(*objects_field) &&
+                        std::all_of(entries.begin(), entries.end(),
                                                [](const ObjectEntry& entry) { return entry.object.has_value(); });
   if (!complete) throw std::logic_error("ParseScene: '" + file_name + "' lost a value without a diagnostic");
   scene.support = *support;

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <stdexcept>
 #include <utility>
 #include <vector>
@@ -61,19 +62,13 @@ std::string PartName(const mechanics::RoundedSegment& part) {
 
 // Fields -------------------------------------------------------------------------------------
 
-/// A finite number > 0.
-std::optional<double> ReadPositive(Reader& reader, const Field& field) {
-  const std::optional<double> value = reader.ReadNumber(field);
-  if (value && !(*value > 0)) {
-    reader.Error(field, "must be > 0, got " + FormatNumber(*value));
-    return std::nullopt;
-  }
-  return value;
-}
+constexpr double kMaxDouble = std::numeric_limits<double>::max();
+constexpr yaml::Range kStepRange{kMinSimulationStep, kMaxSimulationStep, "m"};
+constexpr yaml::Range kContactToleranceRange{kMinContactTolerance, kMaxContactTolerance, "m"};
 
-/// A point or vector [x, y].
-std::optional<Vec2> ReadPoint(Reader& reader, const Field& field) {
-  const std::optional<std::vector<double>> xy = reader.ReadNumbers(field);
+/// A point or vector [x, y], each coordinate in `range`.
+std::optional<Vec2> ReadPoint(Reader& reader, const Field& field, const yaml::Range& range = yaml::kCoordinate) {
+  const std::optional<std::vector<double>> xy = reader.ReadNumbersIn(field, range);
   if (!xy) return std::nullopt;
   if (xy->size() != 2) {
     reader.Error(field, "expected [x, y], got " + CountOfNumbers(xy->size()));
@@ -98,7 +93,7 @@ std::optional<geometry::Pose2WO> ParsePose(Reader& reader, const Field& field) {
     position = ReadPoint(reader, *position_field);
   }
   std::optional<double> yaw = 0.0;
-  if (const std::optional<Field> yaw_field = fields.Optional("yaw")) yaw = reader.ReadNumber(*yaw_field);
+  if (const std::optional<Field> yaw_field = fields.Optional("yaw")) yaw = reader.ReadNumberIn(*yaw_field, yaml::kAngle);
   if (!position || !yaw) return std::nullopt;
   return geometry::Pose2WO{position->x(), position->y(), geometry::WrapAngle(*yaw)};
 }
@@ -187,7 +182,8 @@ std::optional<PusherEntry> ParsePusher(Reader& reader, const Field& field, const
   }
   if (entry.kind == Simulation::PusherKind::kCircle) {
     const std::optional<Field> radius_field = fields.Required("radius");
-    const std::optional<double> radius = radius_field ? ReadPositive(reader, *radius_field) : std::nullopt;
+    const std::optional<double> radius =
+        radius_field ? reader.ReadNumberIn(*radius_field, yaml::kHandSize) : std::nullopt;
     if (!radius || !ok) return std::nullopt;
     entry.radius = *radius;
     entry.profile = mechanics::PusherProfile::Circle(*radius);
@@ -202,14 +198,13 @@ std::optional<PusherEntry> ParsePusher(Reader& reader, const Field& field, const
       try {
         entry.hand = LoadHand(entry.hand_file);
       } catch (const InputError& e) {
-        reader.Error(*hand_field, "cannot load the hand file '" + yaml::Printable(entry.hand_file) + "'" +
-                                            " (its diagnostics follow this file's)");
-        hand_diagnostics.insert(hand_diagnostics.end(), e.diagnostics().begin(), e.diagnostics().end());
+        reader.ReferencedFileFailed(*hand_field, entry.hand_file, "hand file", e, hand_diagnostics);
       }
     }
   }
   const std::optional<Field> aperture_field = fields.Required("aperture");
-  const std::optional<double> aperture = aperture_field ? ReadPositive(reader, *aperture_field) : std::nullopt;
+  const std::optional<double> aperture =
+      aperture_field ? reader.ReadNumberIn(*aperture_field, yaml::kHandSize) : std::nullopt;
   if (!aperture || !entry.hand || !ok) return std::nullopt;
   if (!CheckAperture(reader, *aperture_field, *aperture, *entry.hand, shape)) return std::nullopt;
   entry.aperture = *aperture;
@@ -228,7 +223,7 @@ struct MotionEntry {
 std::optional<Vec2> ParseDirection(Reader& reader, const Field& field) {
   double number = 0;
   if (field.value.IsScalar() && field.value.Tag() != "!" && YAML::convert<double>::decode(field.value, number)) {
-    const std::optional<double> yaw = reader.ReadNumber(field);
+    const std::optional<double> yaw = reader.ReadNumberIn(field, yaml::kAngle);
     if (!yaw) return std::nullopt;
     return Vec2(std::cos(*yaw), std::sin(*yaw));
   }
@@ -236,15 +231,16 @@ std::optional<Vec2> ParseDirection(Reader& reader, const Field& field) {
     reader.Error(field, "expected a yaw (rad) or a vector [dx, dy], got " + Describe(field.value));
     return std::nullopt;
   }
-  const std::optional<Vec2> vector = ReadPoint(reader, field);
+  const std::optional<Vec2> vector = ReadPoint(reader, field, {-kMaxDouble, kMaxDouble});
   if (!vector) return std::nullopt;
-  const double norm = vector->norm();
-  if (!(norm > 0) || !std::isfinite(norm)) {
-    reader.Error(field, "the direction vector must be non-zero (and finite), got [" + FormatNumber(vector->x()) + ", " +
+  // hypot neither overflows nor underflows: every finite non-zero vector has a direction.
+  const double norm = std::hypot(vector->x(), vector->y());
+  if (!(norm > 0)) {
+    reader.Error(field, "the direction vector must be non-zero, got [" + FormatNumber(vector->x()) + ", " +
                             FormatNumber(vector->y()) + "]");
     return std::nullopt;
   }
-  return Vec2(*vector / norm);
+  return Vec2(vector->x() / norm, vector->y() / norm);
 }
 
 std::optional<MotionEntry> ParseMotion(Reader& reader, const Field& field) {
@@ -255,7 +251,8 @@ std::optional<MotionEntry> ParseMotion(Reader& reader, const Field& field) {
   const std::optional<Field> direction_field = fields.Required("direction");
   const std::optional<Vec2> direction = direction_field ? ParseDirection(reader, *direction_field) : std::nullopt;
   const std::optional<Field> distance_field = fields.Required("distance");
-  const std::optional<double> distance = distance_field ? ReadPositive(reader, *distance_field) : std::nullopt;
+  const std::optional<double> distance =
+      distance_field ? reader.ReadNumberIn(*distance_field, yaml::kPushDistance) : std::nullopt;
   if (!start || !direction || !distance) return std::nullopt;
   return MotionEntry{*distance_field, *start, *direction, *distance};
 }
@@ -273,9 +270,8 @@ std::optional<PhysicsEntry> ParsePhysics(Reader& reader, const Field& field, con
   PhysicsEntry entry;
   bool ok = true;
   if (const std::optional<Field> mu_field = fields.Required("mu")) {
-    const std::optional<double> mu = reader.ReadNumber(*mu_field);
-    if (mu && !(*mu >= 0)) reader.Error(*mu_field, "must be >= 0, got " + FormatNumber(*mu));
-    ok = ok && mu && *mu >= 0;
+    const std::optional<double> mu = reader.ReadNumberIn(*mu_field, yaml::kFriction);
+    ok = ok && mu.has_value();
     if (mu) entry.mu = *mu;
   } else {
     ok = false;
@@ -305,7 +301,12 @@ std::optional<PhysicsEntry> ParsePhysics(Reader& reader, const Field& field, con
       ok = false;
     }
   } else {
-    const std::optional<double> c = ReadPositive(reader, *c_field);
+    std::optional<double> c = reader.ReadNumberIn(*c_field, yaml::kLimitSurfaceC);
+    if (c && shape && !(*c <= shape->BoundingRadius())) {
+      reader.Error(*c_field, "must be <= the object's bounding radius " + FormatNumber(shape->BoundingRadius()) +
+                                 " m (no pressure distribution has more), got " + FormatNumber(*c));
+      c.reset();
+    }
     ok = ok && c.has_value();
     if (c) entry.c = *c;
   }
@@ -345,12 +346,12 @@ OptionsEntry ParseOptions(Reader& reader, const std::optional<Field>& field) {
   const MapFields fields(reader, *field, {"step", "contact_tolerance"});
   entry.step_field = fields.Optional("step");
   if (entry.step_field) {
-    const std::optional<double> step = ReadPositive(reader, *entry.step_field);
+    const std::optional<double> step = reader.ReadNumberIn(*entry.step_field, kStepRange);
     entry.ok = entry.ok && step.has_value();
     if (step) entry.options.step = *step;
   }
   if (const std::optional<Field> tolerance_field = fields.Optional("contact_tolerance")) {
-    const std::optional<double> tolerance = ReadPositive(reader, *tolerance_field);
+    const std::optional<double> tolerance = reader.ReadNumberIn(*tolerance_field, kContactToleranceRange);
     entry.ok = entry.ok && tolerance.has_value();
     if (tolerance) entry.options.contact_tolerance = *tolerance;
   }
@@ -358,12 +359,13 @@ OptionsEntry ParseOptions(Reader& reader, const std::optional<Field>& field) {
 }
 
 /// Reports a start pose where the object's footprint penetrates a pusher part by more than the
-/// contact tolerance (the simulator's own check, mechanics::StartPenetration).
+/// contact tolerance less kStartCheckMargin (the simulator's own check, mechanics::StartPenetration,
+/// made conservative by the margin: every start it passes, the simulator takes).
 void CheckStartClear(Reader& reader, const Simulation& simulation, const Field& pose_field) {
   const Pose2PO X_PO = simulation.X_PO();
-  const std::optional<mechanics::PartPenetration> penetration =
-      mechanics::StartPenetration(mechanics::RoundedPolygon::Footprint(simulation.shape), {0, X_PO.x, X_PO.y, X_PO.theta},
-                                  simulation.pusher, simulation.options.contact_tolerance);
+  const std::optional<mechanics::PartPenetration> penetration = mechanics::StartPenetration(
+      mechanics::RoundedPolygon::Footprint(simulation.shape), {0, X_PO.x, X_PO.y, X_PO.theta}, simulation.pusher,
+      simulation.options.contact_tolerance - kStartCheckMargin);
   if (!penetration) return;
   reader.Error(pose_field, "at the start the object penetrates the pusher's " +
                                PartName(simulation.pusher.parts[penetration->part]) + " by " +

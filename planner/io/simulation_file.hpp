@@ -69,14 +69,17 @@ std::string ToString(mechanics::PressureModel model);
 /// path is resolved against its directory. Throws InputError listing every problem
 /// found, each at file:line:column of the offending node: YAML syntax errors; missing, unknown
 /// (with a suggestion) or duplicate fields, and fields that do not belong to the pusher type;
-/// values of the wrong type; sizes, radii, distance, c, step or contact_tolerance not > 0, mu
-/// < 0; unknown object types, pusher types or pressure models; both or neither of pressure and
+/// values of the wrong type; values outside their ranges, with the range in the message (sizes,
+/// positions, angles, radius and aperture, distance, mu and c against geometry/physical_limits.hpp;
+/// c also at most the object's bounding radius; step and contact_tolerance against the constants
+/// below); unknown object types, pusher types or pressure models; both or neither of pressure and
 /// c; a zero direction vector; a cof_offset outside the footprint; a hand file that cannot be
 /// loaded (a diagnostic at `pusher.hand`, followed by the hand file's own diagnostics); an
 /// aperture outside the hand's limits (2 finger_radius, palm_width - 2 finger_radius] or one the
 /// object does not fit through (cylinder: radius >= aperture/2 - finger_radius; box: its smaller
 /// side >= aperture - 2 finger_radius); more than kMaxSimulationSteps steps; and a start pose
-/// where the object penetrates the pusher by more than contact_tolerance.
+/// where the object penetrates the pusher by more than contact_tolerance (less kStartCheckMargin).
+/// A hand file that cannot be read at all is reported at `pusher.hand` alone.
 Simulation ParseSimulation(const std::string& text, const std::string& file_name);
 
 /// Reads and parses the simulation file at `path` (diagnostics name `path`). Throws
@@ -88,5 +91,20 @@ Simulation LoadSimulation(const std::string& path);
 inline constexpr std::size_t kMaxSimulationFileBytes = 1u << 20;
 /// distance / step may not exceed this (a few microseconds per step: about 10 s at most).
 inline constexpr double kMaxSimulationSteps = 1e6;
+
+/// The range of options.step (m). The simulator shortens steps where contacts change or the object
+/// turns fast, so that from about a centimetre on its own limits set every step (the shipped pushes
+/// end the same at 1 cm, 1 m and 1e300 m): longer steps mean nothing.
+inline constexpr double kMinSimulationStep = 1e-9;
+inline constexpr double kMaxSimulationStep = 1e-2;
+/// The range of options.contact_tolerance (m): above a nanometre, where rounding at the largest
+/// accepted coordinates (ulp(200 m) = 2.8e-14 m) is negligible, and below the smallest object.
+inline constexpr double kMinContactTolerance = 1e-9;
+inline constexpr double kMaxContactTolerance = 1e-3;
+/// The start-pose check refuses penetrations deeper than contact_tolerance less this (m): a bound
+/// on the rounding of the check for every accepted input (object and pusher pose in the pusher
+/// frame from world coordinates within limits::kMaxCoordinate, sizes within the physical limits),
+/// so that the check is conservative: no start it passes penetrates by more than the tolerance.
+inline constexpr double kStartCheckMargin = 1e-12;
 
 }  // namespace pushgrasp::planner

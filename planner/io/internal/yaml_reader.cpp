@@ -9,6 +9,14 @@
 
 namespace pushgrasp::planner::yaml {
 
+std::string Range::ToString() const {
+  std::string text = (lo_open ? "(" : "[") + FormatNumber(lo) + ", " + FormatNumber(hi) + "]";
+  if (*unit != '\0') {
+    text += ' ';
+    text += unit;
+  }
+  return text;
+}
 
 YAML::Mark MarkOf(const Field& field) {
   const bool value_located = field.value.IsDefined() && !field.value.IsNull() && !field.value.Mark().is_null();
@@ -141,6 +149,29 @@ std::optional<double> Reader::ReadNumber(const Field& field) {
   return value;
 }
 
+bool Reader::CheckIn(const Field& field, double value, const Range& range, const std::string& what) {
+  if (range.Contains(value)) return true;
+  Error(field, (what.empty() ? "" : what + " ") + "must be in " + range.ToString() + ", got " + FormatNumber(value));
+  return false;
+}
+
+std::optional<double> Reader::ReadNumberIn(const Field& field, const Range& range, const std::string& what) {
+  const std::optional<double> value = ReadNumber(field);
+  if (!value || !CheckIn(field, *value, range, what)) return std::nullopt;
+  return value;
+}
+
+std::optional<std::vector<double>> Reader::ReadNumbersIn(const Field& field, const Range& range) {
+  std::optional<std::vector<double>> numbers = ReadNumbers(field);
+  if (!numbers) return std::nullopt;
+  bool ok = true;
+  for (std::size_t i = 0; i < numbers->size(); ++i) {
+    ok = CheckIn(Element(field, i, field.value[i]), (*numbers)[i], range) && ok;
+  }
+  if (!ok) return std::nullopt;
+  return numbers;
+}
+
 std::optional<int> Reader::ReadInt(const Field& field, int lo, int hi) {
   int value = 0;
   if (!field.value.IsScalar() || field.value.Tag() == "!" || !YAML::convert<int>::decode(field.value, value)) {
@@ -186,6 +217,24 @@ std::optional<std::vector<double>> Reader::ReadNumbers(const Field& field) {
   }
   if (!ok) return std::nullopt;
   return numbers;
+}
+
+void Reader::ReferencedFileFailed(const Field& field, const std::string& path, const std::string& what,
+                                  const InputError& error, std::vector<Diagnostic>& follow) {
+  const std::string quoted = "'" + Printable(path) + "'";  // whole: a cut path names no file
+  bool others = false;
+  for (const Diagnostic& d : error.diagnostics()) {
+    if (d.file == path && d.line == 0) {
+      Error(field, quoted + ": " + d.message);
+    } else {
+      others = true;
+    }
+  }
+  if (!others) return;
+  Error(field, "cannot load the " + what + " " + quoted + " (its diagnostics follow this file's)");
+  for (const Diagnostic& d : error.diagnostics()) {
+    if (!(d.file == path && d.line == 0)) follow.push_back(d);
+  }
 }
 
 std::vector<Diagnostic> Reader::TakeDiagnostics() {
@@ -299,11 +348,7 @@ std::optional<mechanics::ObjectShape> ParseShape(Reader& reader, const MapFields
   }
   bool ok = true;
   for (std::size_t i = 0; i < names.size(); ++i) {
-    if (!((*sizes)[i] > 0)) {
-      reader.Error(Element(*dimensions, i, dimensions->value[i]),
-                   names[i] + " must be > 0, got " + FormatNumber((*sizes)[i]));
-      ok = false;
-    }
+    ok = reader.CheckIn(Element(*dimensions, i, dimensions->value[i]), (*sizes)[i], kObjectSize, names[i]) && ok;
   }
   if (!ok) return std::nullopt;
   if (box) return mechanics::ObjectShape::Box((*sizes)[0], (*sizes)[1], (*sizes)[2]);

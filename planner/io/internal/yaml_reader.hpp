@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "geometry/errors/diagnostics.hpp"
-
+#include "geometry/physical_limits.hpp"
 #include "regions/mechanics/object_shape.hpp"
 
 namespace pushgrasp::planner::yaml {
@@ -24,6 +24,29 @@ namespace pushgrasp::planner::yaml {
 inline constexpr std::size_t kMaxQuotedChars = 40;
 /// A misspelt field is matched to an allowed one at most this many edits away.
 inline constexpr std::size_t kMaxSuggestionEdits = 2;
+
+/// An interval of accepted values, [lo, hi] or (lo, hi], and the unit printed after it.
+struct Range {
+  double lo = 0;
+  double hi = 0;
+  const char* unit = "";  ///< "m", "rad", or "" for a pure number
+  bool lo_open = false;   ///< (lo, hi] instead of [lo, hi]
+
+  bool Contains(double value) const { return (lo_open ? value > lo : value >= lo) && value <= hi; }
+  /// "[0.001, 1] m", "(0, 0.5]".
+  std::string ToString() const;
+};
+
+/// The physical ranges of geometry/physical_limits.hpp, as every loader checks them.
+inline constexpr Range kObjectSize{limits::kMinObjectSize, limits::kMaxObjectSize, "m"};
+inline constexpr Range kHandSize{limits::kMinHandSize, limits::kMaxHandSize, "m"};
+inline constexpr Range kCoordinate{-limits::kMaxCoordinate, limits::kMaxCoordinate, "m"};
+inline constexpr Range kAngle{-limits::kMaxAngle, limits::kMaxAngle, "rad"};
+inline constexpr Range kSigmaXy{0, limits::kMaxSigmaXy, "m", true};
+inline constexpr Range kSigmaTheta{0, limits::kMaxSigmaTheta, "rad"};
+inline constexpr Range kPushDistance{limits::kMinPushDistance, limits::kMaxPushDistance, "m"};
+inline constexpr Range kFriction{0, limits::kMaxFriction, ""};
+inline constexpr Range kLimitSurfaceC{limits::kMinLimitSurfaceC, limits::kMaxObjectSize, "m"};
 
 /// A node of the document and where it hangs: `key` is the map key it is the value of (a null
 /// node for the root and sequence elements), `path` names it in messages ("objects[1].pose").
@@ -87,6 +110,16 @@ class Reader {
   /// A finite number (a quoted scalar is a string, not a number).
   std::optional<double> ReadNumber(const Field& field);
 
+  /// True if `value`, read from `field`, lies in `range`; otherwise reports
+  /// "[what ]must be in <range>, got <value>" at the field.
+  bool CheckIn(const Field& field, double value, const Range& range, const std::string& what = "");
+
+  /// A finite number in `range` (reported as CheckIn does).
+  std::optional<double> ReadNumberIn(const Field& field, const Range& range, const std::string& what = "");
+
+  /// A sequence of numbers each in `range`; every bad element is reported at the element.
+  std::optional<std::vector<double>> ReadNumbersIn(const Field& field, const Range& range);
+
   /// An integer in [lo, hi].
   std::optional<int> ReadInt(const Field& field, int lo, int hi);
 
@@ -96,6 +129,14 @@ class Reader {
 
   /// A sequence of numbers; every bad element is reported.
   std::optional<std::vector<double>> ReadNumbers(const Field& field);
+
+  /// Reports the failure to load the `what` (e.g. "hand file") at `path`, which `field` names
+  /// (`error` is what its loader threw). Its diagnostics without a line in that file (it cannot
+  /// be read, is too large or empty) are reported at `field` as "field: 'path': message", so that
+  /// they point at the reference; if any others remain, `field` also gets "cannot load the
+  /// <what> 'path' (its diagnostics follow this file's)" and they are appended to `follow`.
+  void ReferencedFileFailed(const Field& field, const std::string& path, const std::string& what,
+                            const InputError& error, std::vector<Diagnostic>& follow);
 
   /// The diagnostics reported so far, sorted by position (stable), leaving none.
   std::vector<Diagnostic> TakeDiagnostics();
@@ -134,7 +175,8 @@ class MapFields {
 YAML::Node ParseDocument(const std::string& text, const std::string& file_name, const std::string& what);
 
 /// A MoveIt SolidPrimitive among `fields`: `type` (box or cylinder) and `dimensions` (box: x, y,
-/// z; cylinder: height, radius), every size > 0. Reports what is wrong and returns nullopt.
+/// z; cylinder: height, radius), every size in kObjectSize. Reports what is wrong and returns
+/// nullopt.
 std::optional<mechanics::ObjectShape> ParseShape(Reader& reader, const MapFields& fields);
 
 }  // namespace pushgrasp::planner::yaml

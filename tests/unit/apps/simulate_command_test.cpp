@@ -282,7 +282,7 @@ TEST_F(SimulateCommandTest, BadFilesReturn2WithLocatedDiagnosticsAndWriteNothing
   const std::string several = Fixture("several_problems.yaml");
   EXPECT_EQ(run(several), kExitBadInput);
   EXPECT_EQ(err_.str(),
-            several + ":4:22: error: object.dimensions[1]: radius must be > 0, got -0.033\n" + several +
+            several + ":4:22: error: object.dimensions[1]: radius must be in [0.001, 1] m, got -0.033\n" + several +
                 ":7:9: error: pusher.type: unknown pusher type 'paddle' (allowed: circle, hand)\n" + several +
                 ":9:3: error: motion: missing field 'distance'\n" + several +
                 ":11:3: error: motion: unknown field 'distanse' (did you mean 'distance'?)\n" + several +
@@ -291,9 +291,8 @@ TEST_F(SimulateCommandTest, BadFilesReturn2WithLocatedDiagnosticsAndWriteNothing
   const std::string missing_hand = Fixture("missing_hand.yaml");
   const std::string no_hand = fs::path(Fixture("hands/no_such_hand.yaml")).lexically_normal().string();
   EXPECT_EQ(run(missing_hand), kExitBadInput);
-  EXPECT_EQ(err_.str(), missing_hand + ":7:9: error: pusher.hand: cannot load the hand file '" + no_hand +
-                            "' (its diagnostics follow this file's)\n" + no_hand +
-                            ": error: cannot open the hand file: No such file or directory\n");
+  EXPECT_EQ(err_.str(), missing_hand + ":7:9: error: pusher.hand: '" + no_hand +
+                            "': cannot open the hand file: No such file or directory\n");
 
   const std::string bad_hand = Fixture("bad_hand.yaml");
   const std::string broken = fs::path(Fixture("hands/broken_hand.yaml")).lexically_normal().string();
@@ -301,7 +300,7 @@ TEST_F(SimulateCommandTest, BadFilesReturn2WithLocatedDiagnosticsAndWriteNothing
   EXPECT_EQ(err_.str(), bad_hand + ":7:9: error: pusher.hand: cannot load the hand file '" + broken +
                             "' (its diagnostics follow this file's)\n" + broken +
                             ":1:1: error: missing field 'apertures'\n" + broken +
-                            ":3:16: error: finger_radius: must be > 0, got -0.012\n" + broken +
+                            ":3:16: error: finger_radius: must be in [0.001, 1] m, got -0.012\n" + broken +
                             ":7:1: error: unknown field 'aperture' (did you mean 'apertures'?)\n");
 
   const std::string penetrating = Fixture("penetrating.yaml");

@@ -1,5 +1,6 @@
 #include "planner/io/hand_file.hpp"
 #include "support/diagnostics.hpp"
+#include "unit/planner/io/special_files.hpp"
 
 #include <gtest/gtest.h>
 
@@ -11,6 +12,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace pushgrasp::planner {
@@ -99,6 +101,19 @@ TEST(LoadHand, UnreadableFiles) {
   }
 }
 
+// Issue 10, item 10: a FIFO or an endless stream as the hand file is refused at once.
+TEST(LoadHand, FilesThatAreNotFilesAreRefusedAtOnce) {
+  const testing::ScratchFolder folder("pushgrasp_hand_special");
+  const testing::Fifo fifo((folder.path() / "hand.yaml").string());
+  for (const auto& [path, kind] : std::vector<std::pair<std::string, std::string>>{
+           {fifo.path(), "it is a FIFO"}, {"/dev/zero", "it is a character device"}}) {
+    std::string errors;
+    const double seconds = testing::SecondsTaken([&, p = path] { errors = Joined(testing::DiagnosticsOf([&] { LoadHand(p); })); });
+    EXPECT_EQ(errors, path + ": error: cannot read the hand file: " + kind + "\n");
+    EXPECT_LT(seconds, 1.0) << path;
+  }
+}
+
 TEST(LoadHand, OversizedFileIsRefused) {
   const fs::path path = fs::path(::testing::TempDir()) / "pushgrasp_oversized_hand.yaml";
   {
@@ -125,7 +140,7 @@ TEST(LoadHand, DiagnosticsNameThePath) {
     LoadHand(path.string());
     ADD_FAILURE() << "loaded a bad hand";
   } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()), path.string() + ":3:16: error: finger_radius: must be > 0, got -0.012");
+    EXPECT_EQ(std::string(e.what()), path.string() + ":3:16: error: finger_radius: must be in [0.001, 1] m, got -0.012");
   }
   fs::remove(path);
 }
@@ -178,12 +193,22 @@ TEST(ParseHandErrors, EachProblemIsLocatedAndNamed) {
        "pushing_height: expected a number, got nothing (null)"},
       {"map value", Edited("finger_radius: 0.012", "finger_radius: {r: 0.012}"), 3, 16,
        "finger_radius: expected a number, got a map"},
-      {"zero length", Edited("finger_radius: 0.012", "finger_radius: 0"), 3, 16, "finger_radius: must be > 0, got 0"},
+      {"zero length", Edited("finger_radius: 0.012", "finger_radius: 0"), 3, 16, "finger_radius: must be in [0.001, 1] m, got 0"},
       {"negative length", Edited("wrist_length: 0.12", "wrist_length: -0.12"), 5, 15,
-       "wrist_length: must be > 0, got -0.12"},
+       "wrist_length: must be in [0.001, 1] m, got -0.12"},
       {"zero pushing height", Edited("pushing_height: 0.03", "pushing_height: 0"), 6, 17,
-       "pushing_height: must be > 0, got 0"},
-      {"negative palm", Edited("palm_width: 0.28", "palm_width: -1e-9"), 2, 13, "palm_width: must be > 0, got -1e-09"},
+       "pushing_height: must be in [0.001, 1] m, got 0"},
+      {"negative palm", Edited("palm_width: 0.28", "palm_width: -1e-9"), 2, 13, "palm_width: must be in [0.001, 1] m, got -1e-09"},
+      // Issue 10, item 7: huge or tiny lengths reached the geometry as internal errors.
+      {"huge palm", Edited("palm_width: 0.28", "palm_width: 1e308"), 2, 13, "palm_width: must be in [0.001, 1] m, got 1e+308"},
+      {"huge wrist", Edited("wrist_length: 0.12", "wrist_length: 1e308"), 5, 15,
+       "wrist_length: must be in [0.001, 1] m, got 1e+308"},
+      {"huge finger", Edited("finger_length: 0.09", "finger_length: 1.5"), 4, 16,
+       "finger_length: must be in [0.001, 1] m, got 1.5"},
+      {"tiny finger radius", Edited("finger_radius: 0.012", "finger_radius: 1e-300"), 3, 16,
+       "finger_radius: must be in [0.001, 1] m, got 1e-300"},
+      {"huge pushing height", Edited("pushing_height: 0.03", "pushing_height: 2"), 6, 17,
+       "pushing_height: must be in [0.001, 1] m, got 2"},
       {"missing name", Edited("name: test_hand\n", ""), 1, 1, "missing field 'name'"},
       {"missing apertures", Edited("apertures: [0.08, 0.10, 0.12]\n", ""), 1, 1, "missing field 'apertures'"},
       {"unknown field", std::string(kBase) + "thumb: true\n", 8, 1, "unknown field 'thumb' (allowed fields: name, "},
@@ -203,7 +228,9 @@ TEST(ParseHandErrors, EachProblemIsLocatedAndNamed) {
       {"aperture not a number", Edited("[0.08, 0.10, 0.12]", "[0.08, wide, 0.12]"), 7, 19,
        "apertures[1]: expected a number, got 'wide'"},
       {"aperture not positive", Edited("[0.08, 0.10, 0.12]", "[0.08, -0.1, 0.12]"), 7, 19,
-       "apertures[1]: must be > 0, got -0.1"},
+       "apertures[1]: must be in [0.001, 1] m, got -0.1"},
+      {"aperture huge", Edited("[0.08, 0.10, 0.12]", "[0.08, 0.10, 1e308]"), 7, 25,
+       "apertures[2]: must be in [0.001, 1] m, got 1e+308"},
       {"apertures decreasing", Edited("[0.08, 0.10, 0.12]", "[0.10, 0.08, 0.12]"), 7, 19,
        "apertures[1]: must be greater than the aperture before it (apertures[0] = 0.1), got 0.08"},
       {"apertures repeated", Edited("[0.08, 0.10, 0.12]", "[0.08, 0.10, 0.10]"), 7, 25,
@@ -251,7 +278,7 @@ TEST(ParseHandErrors, EveryProblemIsReportedInFileOrder) {
   // apertures[2] = 0.02 is also below 2 finger_radius; the palm limit is not checked (no palm_width).
   ASSERT_EQ(problems.size(), 6u) << Joined(problems);
   EXPECT_EQ(problems[0].ToString(), "hand.yaml:2:13: error: palm_width: expected a number, got 'wide'");
-  EXPECT_EQ(problems[1].ToString(), "hand.yaml:5:15: error: wrist_length: must be > 0, got 0");
+  EXPECT_EQ(problems[1].ToString(), "hand.yaml:5:15: error: wrist_length: must be in [0.001, 1] m, got 0");
   EXPECT_EQ(problems[2].ToString(),
             "hand.yaml:7:19: error: apertures[1]: must be greater than the aperture before it (apertures[0] = 0.08), "
             "got 0.06");

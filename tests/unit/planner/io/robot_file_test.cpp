@@ -9,9 +9,13 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
 #include <unistd.h>
 
 #include "support/diagnostics.hpp"
+#include "unit/planner/io/special_files.hpp"
 
 namespace pushgrasp::planner {
 namespace {
@@ -42,10 +46,16 @@ class RobotFileTest : public ::testing::Test {
   std::string Path() const { return (dir_ / "robot.yaml").string(); }
   std::string Errors(const std::string& text) {
     std::ofstream(Path()) << text;
-    return testing::Joined(testing::DiagnosticsOf([&] { LoadRobot(Path()); }));
+    const std::string errors = testing::Joined(testing::DiagnosticsOf([&] { LoadRobot(Path()); }));
+    // Paths relative to the folder, as the user wrote them.
+    std::string relative = errors;
+    for (std::size_t at = relative.find(Path()); at != std::string::npos; at = relative.find(Path(), at)) {
+      relative.replace(at, Path().size(), "robot.yaml");
+    }
+    return relative;
   }
-  std::string Edited(const std::string& from, const std::string& to) const {
-    return testing::EditedOnce(Base(), from, to, "robot description");
+  std::string Edited(const std::string& from, const std::string& to, const std::string& base = Base()) const {
+    return testing::EditedOnce(base, from, to, "robot description");
   }
   fs::path dir_;
 };
@@ -74,13 +84,53 @@ TEST_F(RobotFileTest, EachBadInputIsReportedWhereItIs) {
                                  "'bhand_grasp_frame' moves [wam_j1, wam_j2, wam_j3, wam_j4, wam_j5, wam_j6, wam_j7], the "
                                  "file says [wam_j1, wam_j2, wam_j3, wam_j4, wam_j5, wam_j6]"},
       {Edited("chain_joints: [", "chain_joints: 3 #["), "robot.yaml:5:15: error: chain_joints: expected a non-empty sequence"},
-      {Edited("wam/wam7.urdf", "wam/absent.urdf"), "absent.urdf: error: cannot read the URDF file"},
+      {Edited("wam/wam7.urdf", "wam/absent.urdf"),
+       "robot.yaml:2:7: error: urdf: '" + (kRobots / "wam/absent.urdf").string() + "': cannot open the URDF file: No such file or directory"},
       {Edited("wam_description: ", "other_name: "), "error: link 'wam_base' collision: unknown package 'wam_description'"},
-      {Edited("hand: ", "hand: /nowhere"), "error: cannot open"},
+      {Edited("hand: ", "hand: /nowhere"), "robot.yaml:8:7: error: hand: '/nowhere"},
   };
   for (const auto& [text, message] : cases) {
     const std::string errors = Errors(text);
     EXPECT_NE(errors.find(message), std::string::npos) << "expected '" << message << "' in:\n" << errors;
+  }
+}
+
+// Every problem is told, the URDF's and the hand's together: a missing URDF does not hide a bad hand.
+TEST_F(RobotFileTest, TheUrdfAndTheHandAreBothChecked) {
+  const std::string hand = (dir_ / "hand.yaml").string();
+  std::ofstream(hand) << "name: bad\npalm_width: 1e308\nfinger_radius: 0.012\nfinger_length: 0.09\n"
+                         "wrist_length: 0.12\npushing_height: 0.03\napertures: [0.08]\n";
+  const std::string urdf = (kRobots / "wam/absent.urdf").string();
+  EXPECT_EQ(Errors(Edited("wam/wam7.urdf", "wam/absent.urdf", Edited("hand: " + (kRobots / "../hands/barrett.yaml").string(),
+                                                                      "hand: " + hand))),
+            "robot.yaml:2:7: error: urdf: '" + urdf + "': cannot open the URDF file: No such file or directory\n"
+            "robot.yaml:8:7: error: hand: cannot load the hand file '" + hand + "' (its diagnostics follow this file's)\n" +
+            hand + ":2:13: error: palm_width: must be in [0.001, 1] m, got 1e+308\n");
+}
+
+// Issue 10, item 10: a FIFO, a directory or an endless stream as the robot description, or as the
+// URDF or the hand file it names, is refused at once, at the field naming it.
+TEST_F(RobotFileTest, FilesThatAreNotFilesAreRefusedAtOnce) {
+  const testing::Fifo fifo((dir_ / "fifo").string());
+  for (const auto& [path, kind] : std::vector<std::pair<std::string, std::string>>{
+           {fifo.path(), "it is a FIFO"}, {"/dev/zero", "it is a character device"}, {dir_.string(), "it is a directory"}}) {
+    std::string errors;
+    const double seconds =
+        testing::SecondsTaken([&, p = path] { errors = testing::Joined(testing::DiagnosticsOf([&] { LoadRobot(p); })); });
+    EXPECT_EQ(errors, path + ": error: cannot read the robot description file: " + kind + "\n");
+    EXPECT_LT(seconds, 1.0) << path;
+  }
+  const std::string urdf = (kRobots / "wam/wam7.urdf").string();
+  const std::string hand = (kRobots / "../hands/barrett.yaml").string();
+  for (const auto& [path, kind] : std::vector<std::pair<std::string, std::string>>{
+           {fifo.path(), "it is a FIFO"}, {"/dev/zero", "it is a character device"}, {dir_.string(), "it is a directory"}}) {
+    std::string errors;
+    double seconds = testing::SecondsTaken([&, p = path] { errors = Errors(Edited(urdf, p)); });
+    EXPECT_EQ(errors, "robot.yaml:2:7: error: urdf: '" + path + "': cannot read the URDF file: " + kind + "\n");
+    EXPECT_LT(seconds, 1.0) << path;
+    seconds = testing::SecondsTaken([&, p = path] { errors = Errors(Edited(hand, p)); });
+    EXPECT_EQ(errors, "robot.yaml:8:7: error: hand: '" + path + "': cannot read the hand file: " + kind + "\n");
+    EXPECT_LT(seconds, 1.0) << path;
   }
 }
 

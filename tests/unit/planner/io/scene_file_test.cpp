@@ -1,5 +1,7 @@
 #include "planner/io/scene_file.hpp"
 #include "support/diagnostics.hpp"
+#include "geometry/physical_limits.hpp"
+#include "unit/planner/io/special_files.hpp"
 
 #include <gtest/gtest.h>
 
@@ -10,6 +12,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace pushgrasp::planner {
@@ -206,6 +209,33 @@ TEST(LoadScene, UnreadableFiles) {
   }
 }
 
+// Issue 10, item 10: a FIFO, a directory or an endless stream as the scene file is refused at once,
+// and so is one as the robot description the scene names (there, at the field naming it).
+TEST(LoadScene, FilesThatAreNotFilesAreRefusedAtOnce) {
+  const testing::ScratchFolder folder("pushgrasp_scene_special");
+  const testing::Fifo fifo((folder.path() / "scene.yaml").string());
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {fifo.path(), "it is a FIFO"},
+      {folder.path().string(), "it is a directory"},
+      {"/dev/zero", "it is a character device"},
+  };
+  for (const auto& [path, kind] : cases) {
+    std::string errors;
+    const double seconds = testing::SecondsTaken([&, p = path] { errors = Joined(testing::DiagnosticsOf([&] { LoadScene(p); })); });
+    EXPECT_EQ(errors, path + ": error: cannot read the scene file: " + kind + "\n");
+    EXPECT_LT(seconds, 1.0) << path;
+  }
+
+  const testing::Fifo robot((folder.path() / "robot.yaml").string());
+  const std::string scene = folder.Write(
+      "with_robot.yaml", std::string(kBase) + "robot:\n  description: robot.yaml\n  base:\n    position: [0, 0, 1]\n");
+  std::string errors;
+  const double seconds = testing::SecondsTaken([&] { errors = Joined(testing::DiagnosticsOf([&] { LoadScene(scene); })); });
+  EXPECT_EQ(errors, scene + ":22:16: error: robot.description: '" + robot.path() +
+                        "': cannot read the robot description file: it is a FIFO\n");
+  EXPECT_LT(seconds, 1.0);
+}
+
 TEST(LoadScene, FixtureDiagnosticsNameTheFile) {
   const std::string path = std::string(PUSHGRASP_TEST_DATA_DIR) + "/scenes/unknown_field.yaml";
   try {
@@ -228,7 +258,7 @@ TEST(ParseSceneErrors, FullDiagnosticText) {
   EXPECT_EQ(Joined(Problems(Edited("    dimensions: [0.1, 0.06, 0.2]\n", ""))),
             "test.yaml:12:5: error: objects[1]: missing field 'dimensions'\n");
   EXPECT_EQ(Joined(Problems(Edited("dimensions: [0.1, 0.06, 0.2]", "dimensions: [0.1, -0.06, 0.2]"))),
-            "test.yaml:14:23: error: objects[1].dimensions[1]: y must be > 0, got -0.06\n");
+            "test.yaml:14:23: error: objects[1].dimensions[1]: y must be in [0.001, 1] m, got -0.06\n");
   EXPECT_EQ(Joined(Problems(Edited("object: can", "object: mug"))),
             "test.yaml:20:11: error: goal.object: no object named 'mug' (objects: can, box)\n");
   EXPECT_EQ(Joined(Problems(Edited("[0.2, 0.1]", "[0.03, 0.0]"))),
@@ -253,7 +283,7 @@ TEST(ParseSceneErrors, EachProblemIsLocatedAndNamed) {
        "support.height: expected a number, got the quoted string '0.75'"},
       {"infinite", Edited("height: 0.75", "height: .inf"), 4, "support.height: expected a finite number, got '.inf'"},
       {"null value", Edited("height: 0.75", "height:"), 4, "support.height: expected a number, got nothing (null)"},
-      {"zero radius", Edited("[0.12, 0.033]", "[0.12, 0]"), 9, "objects[0].dimensions[1]: radius must be > 0, got 0"},
+      {"zero radius", Edited("[0.12, 0.033]", "[0.12, 0]"), 9, "objects[0].dimensions[1]: radius must be in [0.001, 1] m, got 0"},
       {"cylinder arity", Edited("[0.12, 0.033]", "[0.12]"), 9,
        "objects[0].dimensions: a cylinder needs 2 dimensions [height, radius], got 1"},
       {"box arity", Edited("[0.1, 0.06, 0.2]", "[0.1, 0.06, 0.2, 0.3]"), 14,
@@ -290,23 +320,50 @@ TEST(ParseSceneErrors, EachProblemIsLocatedAndNamed) {
        "support.polygon[2]: expected a point [x, y], got 3 numbers"},
       {"off the table", Edited("[0.2, 0.1]", "[0.47, 0.1]"), 16,
        "objects[1] 'box': footprint at the estimated pose is not inside support 'table'"},
-      {"sigma zero", Edited("[0.01, 0.01, 0.05]", "[0.01, 0, 0.05]"), 18, "objects[1].sigma[1]: sigma_y must be > 0, got 0"},
+      {"sigma zero", Edited("[0.01, 0.01, 0.05]", "[0.01, 0, 0.05]"), 18, "objects[1].sigma[1]: sigma_y must be in (0, 1] m, got 0"},
       {"sigma theta negative", Edited("[0.01, 0.01, 0.05]", "[0.01, 0.01, -1]"), 18,
-       "objects[1].sigma[2]: sigma_theta must be >= 0, got -1"},
+       "objects[1].sigma[2]: sigma_theta must be in [0, 3.14159] rad, got -1"},
+      // Issue 10, item 7: every size and position within its physical range, with the range in the message.
+      {"huge dimension", Edited("[0.1, 0.06, 0.2]", "[0.1, 0.06, 1e308]"), 14,
+       "objects[1].dimensions[2]: z must be in [0.001, 1] m, got 1e+308"},
+      {"tiny box", Edited("[0.1, 0.06, 0.2]", "[1e-300, 0.06, 0.2]"), 14,
+       "objects[1].dimensions[0]: x must be in [0.001, 1] m, got 1e-300"},
+      {"huge radius", Edited("[0.12, 0.033]", "[0.12, 1e308]"), 9,
+       "objects[0].dimensions[1]: radius must be in [0.001, 1] m, got 1e+308"},
+      {"huge position", Edited("[0.2, 0.1]", "[1e308, 0.1]"), 16,
+       "objects[1].pose.position[0]: must be in [-100, 100] m, got 1e+308"},
+      {"huge z", Edited("[0.0, 0.0]", "[0.0, 0.0, -1e308]"), 11,
+       "objects[0].pose.position[2]: must be in [-100, 100] m, got -1e+308"},
+      {"huge yaw", Edited("yaw: 0.3", "yaw: 1e308"), 17, "objects[1].pose.yaw: must be in [-1000, 1000] rad, got 1e+308"},
+      {"huge sigma", Edited("[0.01, 0.01, 0.05]", "[1e308, 0.01, 0.05]"), 18,
+       "objects[1].sigma[0]: sigma_x must be in (0, 1] m, got 1e+308"},
+      {"sigma theta beyond pi", Edited("[0.01, 0.01, 0.05]", "[0.01, 0.01, 4]"), 18,
+       "objects[1].sigma[2]: sigma_theta must be in [0, 3.14159] rad, got 4"},
+      {"huge support height", Edited("height: 0.75", "height: 1e308"), 4,
+       "support.height: must be in [-100, 100] m, got 1e+308"},
+      {"huge support point", Edited("[0.5, 0.5], [-0.5", "[0.5, 1e308], [-0.5"), 5,
+       "support.polygon[2][1]: must be in [-100, 100] m, got 1e+308"},
+      {"tiny epsilon", std::string(kBase) + "options:\n  epsilon: 1e-300\n", 22,
+       "options.epsilon: must be in [1e-06, 0.5], got 1e-300"},
+      {"robot base huge", std::string(kBase) + "robot:\n  description: t.yaml\n  base:\n    position: [0, 0, 1e308]\n",
+       24, "robot.base.position[2]: must be in [-100, 100] m, got 1e+308"},
+      {"robot base yaw huge",
+       std::string(kBase) + "robot:\n  description: t.yaml\n  base:\n    position: [0, 0, 1]\n    yaw: -1e308\n", 25,
+       "robot.base.yaw: must be in [-1000, 1000] rad, got -1e+308"},
       {"sigma arity", Edited("[0.01, 0.01, 0.05]", "[0.01, 0.01]"), 18,
        "objects[1].sigma: expected [sigma_x, sigma_y, sigma_theta], got 2 numbers"},
-      {"epsilon range", std::string(kBase) + "options:\n  epsilon: 1.5\n", 22, "options.epsilon: must be in (0, 0.5], got 1.5"},
+      {"epsilon range", std::string(kBase) + "options:\n  epsilon: 1.5\n", 22, "options.epsilon: must be in [1e-06, 0.5], got 1.5"},
       {"slices not an integer", std::string(kBase) + "options:\n  goal_slices: 3.5\n", 22,
        "options.goal_slices: expected an integer, got '3.5'"},
       {"slices range", std::string(kBase) + "options:\n  uncertainty_slices: 0\n", 22,
-       "options.uncertainty_slices: must be in [1, 1000], got 0"},
+       "options.uncertainty_slices: must be in [1, 32], got 0"},
       {"unknown option", std::string(kBase) + "options:\n  tolerance: 1\n", 22,
        "options: unknown field 'tolerance' (allowed fields: epsilon, uncertainty_slices, goal_slices)"},
       {"unknown top-level field", std::string(kBase) + "arm: ur5\n", 21,
        "unknown field 'arm' (allowed fields: name, support, objects, goal, options, robot)"},
       {"robot not a map", std::string(kBase) + "robot: ur5\n", 21, "robot: expected a map"},
       {"robot description missing", std::string(kBase) + "robot:\n  description: nowhere.yaml\n  base:\n    position: [0, 0, 1]\n",
-       22, "robot.description: no robot description file at"},
+       22, "robot.description: 'nowhere.yaml': cannot open the robot description file: No such file or directory"},
       {"robot base position arity", std::string(kBase) + "robot:\n  description: t.yaml\n  base:\n    position: [0, 1]\n", 24,
        "robot.base.position: expected [x, y, z], got 2 numbers"},
       {"robot base quaternion", std::string(kBase) + "robot:\n  description: t.yaml\n  base:\n    position: [0, 0, 1]\n"
@@ -333,6 +390,57 @@ TEST(ParseSceneErrors, EachProblemIsLocatedAndNamed) {
     }
     EXPECT_TRUE(found) << c.name << ": expected line " << c.line << ": " << c.message << "\ngot:\n" << all;
   }
+}
+
+// Issue 10, item 8: the counts the region report's cost grows with are limited, and a list past
+// its limit is refused at once, with one diagnostic (not one per element, not read).
+TEST(ParseSceneErrors, TooManySupportPointsOrObjects) {
+  std::string ring;
+  const int points = limits::kMaxSupportVertices + 1;
+  for (int i = 0; i < points; ++i) {
+    const double angle = 2 * M_PI * i / points;
+    ring += (i == 0 ? "" : ", ") + std::string("[") + std::to_string(0.7 * std::cos(angle)) + ", " +
+            std::to_string(0.7 * std::sin(angle)) + "]";
+  }
+  EXPECT_EQ(Joined(Problems(Edited("[[-0.5, -0.5], [0.5, -0.5], [0.5, 0.5], [-0.5, 0.5]]", "[" + ring + "]"))),
+            "test.yaml:5:12: error: support.polygon: at most 64 points, got 65\n");
+  // The issue's 200,000-vertex polygon (past 60 s before): refused without a point being read.
+  std::string huge = "[[0, 0]";
+  for (int i = 1; i < 200000; ++i) huge += ", [" + std::to_string(i) + ", 0]";
+  huge += "]";
+  EXPECT_EQ(Joined(Problems(Edited("[[-0.5, -0.5], [0.5, -0.5], [0.5, 0.5], [-0.5, 0.5]]", huge))),
+            "test.yaml:5:12: error: support.polygon: at most 64 points, got 200000\n");
+
+  std::string objects;
+  for (int i = 0; i <= limits::kMaxSceneObjects; ++i) {
+    objects += "  - name: can" + std::to_string(i) + "\n    type: cylinder\n    dimensions: [0.12, 0.01]\n"
+               "    pose:\n      position: [" + std::to_string(-0.4 + 0.05 * i) + ", 0.0]\n";
+  }
+  const std::string text = "name: many\nsupport:\n  name: table\n  height: 0.75\n"
+                           "  polygon: [[-0.5, -0.5], [0.5, -0.5], [0.5, 0.5], [-0.5, 0.5]]\nobjects:\n" + objects +
+                           "goal:\n  object: can0\n";
+  EXPECT_EQ(Joined(Problems(text)), "test.yaml:7:3: error: objects: at most 16 objects, got 17\n");
+  // One object fewer loads.
+  const std::string last = "  - name: can" + std::to_string(limits::kMaxSceneObjects);
+  EXPECT_NO_THROW(ParseScene(text.substr(0, text.find(last)) + "goal:\n  object: can0\n", "test.yaml"));
+}
+
+// The ranges are closed where the message says so: a scene at every limit loads.
+TEST(ParseScene, ValuesAtTheLimitsLoad) {
+  const std::string text =
+      "name: limits\nsupport:\n  name: table\n  height: -100\n"
+      "  polygon: [[-100, -100], [100, -100], [100, 100], [-100, 100]]\n"
+      "objects:\n"
+      "  - name: big\n    type: box\n    dimensions: [1, 1, 1]\n    pose: {position: [99, -99, -100], yaw: -1000}\n"
+      "    sigma: [1, 1, 3.141592653589793]\n"
+      "  - name: small\n    type: cylinder\n    dimensions: [0.001, 0.001]\n    pose: {position: [0, 0], yaw: 1000}\n"
+      "    sigma: [1e-300, 1e-300, 0]\n"
+      "goal:\n  object: big\n"
+      "options: {epsilon: 1e-6, uncertainty_slices: 32, goal_slices: 180}\n";
+  const Scene scene = ParseScene(text, "limits.yaml");
+  EXPECT_EQ(scene.objects[0].shape.size_x(), 1.0);
+  EXPECT_EQ(scene.objects[1].shape.radius(), 0.001);
+  EXPECT_EQ(scene.options.epsilon, 1e-6);
 }
 
 TEST(ParseSceneErrors, EmptyFileHasNoLocation) {

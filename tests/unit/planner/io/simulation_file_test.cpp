@@ -1,12 +1,18 @@
 #include "planner/io/simulation_file.hpp"
 #include "support/diagnostics.hpp"
+#include "unit/planner/io/special_files.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <random>
+#include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace pushgrasp::planner {
@@ -201,26 +207,55 @@ TEST(LoadSimulation, UnreadableFile) {
   }
 }
 
+// Issue 10, item 10: a FIFO or an endless stream as the simulation file, or as the hand file it
+// names, is refused at once; the hand file's problem is told at the field naming it.
+TEST(LoadSimulation, FilesThatAreNotFilesAreRefusedAtOnce) {
+  const testing::ScratchFolder folder("pushgrasp_simulation_special");
+  const testing::Fifo fifo((folder.path() / "simulation.yaml").string());
+  for (const auto& [path, kind] : std::vector<std::pair<std::string, std::string>>{
+           {fifo.path(), "it is a FIFO"}, {"/dev/zero", "it is a character device"}}) {
+    std::string errors;
+    const double seconds =
+        testing::SecondsTaken([&, p = path] { errors = Joined(testing::DiagnosticsOf([&] { LoadSimulation(p); })); });
+    EXPECT_EQ(errors, path + ": error: cannot read the simulation file: " + kind + "\n");
+    EXPECT_LT(seconds, 1.0) << path;
+  }
+  const testing::Fifo hand((folder.path() / "hand.yaml").string());
+  for (const auto& [named, kind] : std::vector<std::pair<std::string, std::string>>{
+           {"hand.yaml", "it is a FIFO"}, {"/dev/zero", "it is a character device"}, {".", "it is a directory"}}) {
+    const std::string path = folder.Write("sim.yaml", Edited("../hands/barrett.yaml", named));
+    const std::string resolved = named[0] == '/' ? named : (folder.path() / named).lexically_normal().string();
+    std::string errors;
+    const double seconds =
+        testing::SecondsTaken([&] { errors = Joined(testing::DiagnosticsOf([&] { LoadSimulation(path); })); });
+    EXPECT_EQ(errors, path + ":7:9: error: pusher.hand: '" + resolved + "': cannot read the hand file: " + kind + "\n");
+    EXPECT_LT(seconds, 1.0) << named;
+  }
+}
+
 TEST(ParseSimulation, SizesAndTypes) {
   ExpectProblems(Edited("[0.12, 0.033]", "[0.12, -0.033]"),
-                 {{3, 22, "object.dimensions[1]: radius must be > 0, got -0.033"}});
+                 {{3, 22, "object.dimensions[1]: radius must be in [0.001, 1] m, got -0.033"}});
   ExpectProblems(Edited("[0.12, 0.033]", "[0.12]"),
                  {{3, 15, "object.dimensions: a cylinder needs 2 dimensions [height, radius], got 1"}});
   ExpectProblems(Edited("type: cylinder", "type: sphere"),
                  {{2, 9, "object.type: unknown type 'sphere' (allowed: box, cylinder)"}});
-  ExpectProblems(Edited("distance: 0.2", "distance: 0"), {{12, 13, "motion.distance: must be > 0, got 0"}});
+  ExpectProblems(Edited("distance: 0.2", "distance: 0"), {{12, 13, "motion.distance: must be in [0.001, 1] m, got 0"}});
   ExpectProblems(Edited("distance: 0.2", "distance: far"),
                  {{12, 13, "motion.distance: expected a number, got 'far'"}});
-  ExpectProblems(Edited("mu: 0.5", "mu: -0.1"), {{14, 7, "physics.mu: must be >= 0, got -0.1"}});
+  ExpectProblems(Edited("mu: 0.5", "mu: -0.1"), {{14, 7, "physics.mu: must be in [0, 10], got -0.1"}});
   ExpectProblems(Edited("[0, 0]", "[0, 0, 0]"), {{10, 10, "motion.start: expected [x, y], got 3 numbers"}});
   ExpectProblems(Edited("yaw: 0", "yaw: .inf"), {{4, 39, "object.pose.yaw: expected a finite number, got '.inf'"}});
   ExpectProblems(Edited("[0, 1]", "[0, 0]"),
-                 {{11, 14, "motion.direction: the direction vector must be non-zero (and finite), got [0, 0]"}});
+                 {{11, 14, "motion.direction: the direction vector must be non-zero, got [0, 0]"}});
   ExpectProblems(Edited("[0, 1]", "north"),
                  {{11, 14, "motion.direction: expected a yaw (rad) or a vector [dx, dy], got 'north'"}});
   const std::string circle = Edited("  type: hand\n  hand: ../hands/barrett.yaml\n  aperture: 0.16\n",
                                     "  type: circle\n  radius: 0\n");
-  ExpectProblems(circle, {{7, 11, "pusher.radius: must be > 0, got 0"}});
+  ExpectProblems(circle, {{7, 11, "pusher.radius: must be in [0.001, 1] m, got 0"}});
+  // Any finite non-zero vector has a direction, however long or short.
+  EXPECT_NEAR(ParseSimulation(Edited("[0, 1]", "[1e308, 1e308]"), BaseName()).direction.x(), std::sqrt(0.5), 1e-15);
+  EXPECT_EQ(ParseSimulation(Edited("[0, 1]", "[0, 5e-324]"), BaseName()).direction.y(), 1.0);
 }
 
 TEST(ParseSimulation, UnknownMisspeltAndDuplicateFields) {
@@ -249,7 +284,12 @@ TEST(ParseSimulation, PusherTypesAndPressureModels) {
                  {{16, 3, "physics: give either 'pressure' or 'c', not both"}});
   ExpectProblems(Edited("  pressure: uniform\n", ""),
                  {{14, 3, "physics: missing field 'pressure' (uniform, rim or point) or 'c' (metres)"}});
-  ExpectProblems(Edited("pressure: uniform", "c: -0.02"), {{15, 6, "physics.c: must be > 0, got -0.02"}});
+  ExpectProblems(Edited("pressure: uniform", "c: -0.02"), {{15, 6, "physics.c: must be in [0.0001, 1] m, got -0.02"}});
+  ExpectProblems(Edited("pressure: uniform", "c: 0.05"),
+                 {{15, 6,
+                   "physics.c: must be <= the object's bounding radius 0.033 m (no pressure distribution has more), "
+                   "got 0.05"}});
+  EXPECT_EQ(ParseSimulation(Edited("pressure: uniform", "c: 0.033"), BaseName()).c, 0.033);
   ExpectProblems(Edited("pressure: uniform", "pressure: uniform\n  cof_offset: [0.05, 0]"),
                  {{16, 15,
                    "physics.cof_offset: the centre of friction must lie in the footprint (cylinder r=0.033 h=0.12 m), "
@@ -285,20 +325,27 @@ TEST(ParseSimulation, ApertureLimits) {
 }
 
 TEST(ParseSimulation, HandFileProblemsComeWithTheHandsDiagnostics) {
-  const std::vector<Diagnostic> missing = Problems(Edited("barrett.yaml", "none.yaml"));
+  // A hand file that cannot be read at all: one diagnostic, at the field that names it.
   const std::string path = (DataDir() / "hands/none.yaml").lexically_normal().string();
-  ASSERT_EQ(missing.size(), 2u) << Joined(missing);
-  EXPECT_EQ(missing[0].line, 7);
-  EXPECT_EQ(missing[0].column, 9);
-  EXPECT_EQ(missing[0].message,
-            "pusher.hand: cannot load the hand file '" + path + "' (its diagnostics follow this file's)");
-  EXPECT_EQ(missing[1].ToString(), path + ": error: cannot open the hand file: No such file or directory");
+  ExpectProblems(Edited("barrett.yaml", "none.yaml"),
+                 {{7, 9, "pusher.hand: '" + path + "': cannot open the hand file: No such file or directory"}});
 
-  // The hand's diagnostics come after every diagnostic of the simulation file, even later ones.
-  const std::vector<Diagnostic> both = Problems(Edited("barrett.yaml", "none.yaml", Edited("mu: 0.5", "mu: -1")));
+  // A hand file with problems inside: a diagnostic at the field, the hand's own after every
+  // diagnostic of the simulation file, even later ones.
+  const fs::path dir = fs::path(::testing::TempDir()) / "pushgrasp_simulation_bad_hand";
+  fs::create_directories(dir);
+  const fs::path hand = dir / "hand.yaml";
+  std::ofstream(hand) << "name: bad\npalm_width: -0.28\nfinger_radius: 0.012\nfinger_length: 0.09\n"
+                         "wrist_length: 0.12\npushing_height: 0.03\napertures: [0.08]\n";
+  const std::vector<Diagnostic> both =
+      Problems(Edited("../hands/barrett.yaml", hand.string(), Edited("mu: 0.5", "mu: -1")));
   ASSERT_EQ(both.size(), 3u) << Joined(both);
-  EXPECT_EQ(both[1].message, "physics.mu: must be >= 0, got -1");
-  EXPECT_EQ(both[2].file, path);
+  EXPECT_EQ(both[0].ToString(),
+            BaseName() + ":7:9: error: pusher.hand: cannot load the hand file '" + hand.string() +
+                "' (its diagnostics follow this file's)");
+  EXPECT_EQ(both[1].message, "physics.mu: must be in [0, 10], got -1");
+  EXPECT_EQ(both[2].ToString(), hand.string() + ":2:13: error: palm_width: must be in [0.001, 1] m, got -0.28");
+  fs::remove_all(dir);
 
   ExpectProblems(Edited("hand: ../hands/barrett.yaml", "hand: [a, b]"),
                  {{7, 9, "pusher.hand: expected a non-empty name, got a sequence"}});
@@ -330,12 +377,170 @@ TEST(ParseSimulation, TooManySteps) {
                  {{16, 17,
                    "options.step: distance / step = 2e+08 steps, more than the limit of 1e+06 (raise step or "
                    "shorten the motion)"}});
-  ExpectProblems(Edited("distance: 0.2", "distance: 1000"),
-                 {{12, 13,
-                   "motion.distance: distance / step = 1e+07 steps, more than the limit of 1e+06 (raise step or "
+  ExpectProblems(Edited("distance: 0.2", "distance: 1") + "options: {step: 1.0e-7}\n",
+                 {{16, 17,
+                   "options.step: distance / step = 1e+07 steps, more than the limit of 1e+06 (raise step or "
                    "shorten the motion)"}});
   ExpectProblems(std::string(kBase) + "options: {contact_tolerance: 0}\n",
-                 {{16, 30, "options.contact_tolerance: must be > 0, got 0"}});
+                 {{16, 30, "options.contact_tolerance: must be in [1e-09, 0.001] m, got 0"}});
+}
+
+/// `units` x 1e-14 m as an exact decimal ("-97.99999999999999"), so that the file says exactly
+/// what the test means.
+std::string Decimal(long long units) {
+  const unsigned long long magnitude = units < 0 ? static_cast<unsigned long long>(-units) : static_cast<unsigned long long>(units);
+  std::string fraction = std::to_string(magnitude % 100000000000000ull);
+  fraction.insert(0, 14 - fraction.size(), '0');
+  return (units < 0 ? "-" : "") + std::to_string(magnitude / 100000000000000ull) + "." + fraction;
+}
+
+// Issue 10, item 7: a box 1e19 m long overlapping the hand passed the start check. Its vertices sat
+// 5e18 m from the origin, where doubles are 1024 m apart: placing them in the pusher frame lost the
+// hand's position, and the edge normals' rounding (1e-16) moved the separating-axis projections by
+// hundreds of metres. With every size within [1 mm, 1 m] and every coordinate within 100 m the
+// check is conservative: a start penetrating by more than the contact tolerance is refused
+// wherever it lies in the workspace, even by 1e-14 m more (kStartCheckMargin covers the rounding),
+// and one penetrating by 1 % less is accepted and then taken by the simulator. The files say the
+// depth exactly (decimals, not rounded doubles).
+TEST(ParseSimulation, StartCheckIsConservativeAtTheLimits) {
+  const fs::path dir = fs::path(::testing::TempDir()) / "pushgrasp_start_check";
+  fs::create_directories(dir);
+  // The largest hand: a 1 m palm, 1 mm fingers 1 m long at aperture 0.5 m.
+  const fs::path hand = dir / "hand.yaml";
+  std::ofstream(hand) << "name: largest\npalm_width: 1\nfinger_radius: 0.001\nfinger_length: 1\nwrist_length: 1\n"
+                         "pushing_height: 0.03\napertures: [0.5]\n";
+  struct Setup {
+    std::string pusher;     // the pusher section
+    std::string object;     // type and dimensions
+    long long reach;        // distance of the object's centre from the pusher's at first contact, 1e-14 m
+    std::string part;       // what it penetrates
+    bool disks;             // a disk against a disk: the depth is the same in every direction
+  };
+  const long long kMetre = 100000000000000;
+  const std::vector<Setup> setups = {
+      {"{type: circle, radius: 0.001}", "type: cylinder\n  dimensions: [0.5, 0.001]", 2 * kMetre / 1000, "disk", true},
+      {"{type: circle, radius: 1}", "type: cylinder\n  dimensions: [0.5, 1]", 2 * kMetre, "disk", true},
+      {"{type: circle, radius: 0.001}", "type: box\n  dimensions: [1, 0.001, 1]", kMetre / 1000 + kMetre / 2000, "disk",
+       false},
+      {"{type: circle, radius: 1}", "type: box\n  dimensions: [0.001, 1, 0.001]", kMetre + kMetre / 2, "disk", false},
+      // The palm has no thickness: the box must be thicker than the deepest penetration tried.
+      {"{type: hand, hand: " + hand.string() + ", aperture: 0.5}", "type: box\n  dimensions: [0.4, 0.01, 1]",
+       kMetre / 200, "palm", false},
+  };
+  // Where the object lies from the pusher (a unit vector in fifths) and the push direction. A box
+  // faces the pusher along the push; disks are tried at any angle, with rotated pusher frames.
+  struct Offset {
+    int x5, y5;
+    std::string direction;
+  };
+  const std::vector<Offset> box_offsets = {{0, 5, "[0, 1]"}, {0, -5, "[0, -1]"}};
+  const std::vector<Offset> disk_offsets = {{3, 4, "1000"}, {-4, 3, "-1000"}, {0, 5, "0.3"}, {0, -5, "[0, -1]"}};
+  const std::vector<std::pair<long long, long long>> starts = {{-98 * kMetre, -98 * kMetre},
+                                                               {0, 0},
+                                                               {98 * kMetre, 975 * kMetre / 10}};
+  int accepted = 0, refused = 0;
+  for (const Setup& setup : setups) {
+    for (const auto& [sx, sy] : starts) {
+      for (const Offset& offset : setup.disks ? disk_offsets : box_offsets) {
+        for (const long long tolerance : {kMetre / 1000000000, kMetre / 1000000, kMetre / 1000}) {
+          // 1 % deeper; 1, 2 and 3e-14 m deeper, where rounding goes either way (without
+          // kStartCheckMargin the check passes some of these); 1 % less deep.
+          for (const long long depth : {tolerance + tolerance / 100, tolerance + 1, tolerance + 2, tolerance + 3,
+                                        tolerance - tolerance / 100}) {
+            // Rounded down where distance is not a multiple of 5: never less deep than meant.
+            const long long distance = setup.reach - depth;
+            const std::string text =
+                "object:\n  " + setup.object + "\n  pose: {position: [" + Decimal(sx + distance * offset.x5 / 5) +
+                ", " + Decimal(sy + distance * offset.y5 / 5) + "], yaw: 0}\npusher: " + setup.pusher +
+                "\nmotion:\n  start: [" + Decimal(sx) + ", " + Decimal(sy) + "]\n  direction: " + offset.direction +
+                "\n  distance: 0.01\nphysics:\n  mu: 0.5\n  pressure: uniform\n"
+                "options:\n  contact_tolerance: " + Decimal(tolerance) + "\n";
+            const std::vector<Diagnostic> problems =
+                testing::DiagnosticsOf([&] { ParseSimulation(text, (dir / "sim.yaml").string()); });
+            if (depth > tolerance) {
+              ASSERT_EQ(problems.size(), 1u) << text << Joined(problems);
+              EXPECT_NE(problems[0].message.find("penetrates the pusher's " + setup.part), std::string::npos)
+                  << text << Joined(problems);
+              ++refused;
+              continue;
+            }
+            ASSERT_TRUE(problems.empty()) << text << Joined(problems);
+            const Simulation simulation = ParseSimulation(text, (dir / "sim.yaml").string());
+            const Pose2PO X_PO = simulation.X_PO();
+            EXPECT_NO_THROW(mechanics::SimulatePush(simulation.shape, {0, X_PO.x, X_PO.y, X_PO.theta},
+                                                    simulation.pusher, simulation.Parameters(), simulation.options))
+                << text;
+            ++accepted;
+          }
+        }
+      }
+    }
+  }
+  EXPECT_EQ(refused, 4 * accepted);
+  fs::remove_all(dir);
+}
+
+// The issue's example at the largest box accepted: 1 m long and 1 mm thin, turned any way and
+// crossing the palm, in a workspace corner with a turned push direction. Every such start is
+// refused (before the ranges, 1e15 m boxes passed the check in 8 % of such poses, 1e17 m ones in 29 %).
+TEST(ParseSimulation, LongThinBoxesCrossingThePalmAreRefused) {
+  std::mt19937 random(10);
+  std::uniform_real_distribution<double> angle(-M_PI, M_PI), offset(-0.5, 0.5);
+  const double sx = -98, sy = 97.5, push = 1000;  // the push direction's yaw, rad
+  const Pose2WP X_WP(sx, sy, geometry::WrapAngle(push - M_PI / 2));
+  int tried = 0;
+  while (tried < 200) {
+    const double theta = angle(random), x = offset(random) * 0.2, along = offset(random) * 0.8;
+    if (std::abs(std::sin(theta)) < 0.3) continue;  // cross the palm line transversally
+    // The box's axis crosses the palm line (y = 0 in P) at (x, 0), `along` from the box's centre.
+    const Pose2PO X_PO(x - along * std::cos(theta), -along * std::sin(theta), theta);
+    const geometry::Pose2WO X_WO = X_WP * X_PO;
+    std::ostringstream text;
+    text << std::setprecision(17) << "object:\n  type: box\n  dimensions: [1, 0.001, 0.2]\n  pose: {position: ["
+         << X_WO.x << ", " << X_WO.y << "], yaw: " << X_WO.theta << "}\npusher:\n  type: hand\n"
+         << "  hand: ../hands/barrett.yaml\n  aperture: 0.16\nmotion:\n  start: [" << sx << ", " << sy
+         << "]\n  direction: " << push << "\n  distance: 0.2\nphysics:\n  mu: 0.5\n  pressure: uniform\n";
+    const std::vector<Diagnostic> problems = Problems(text.str());
+    ASSERT_EQ(problems.size(), 1u) << text.str() << Joined(problems);
+    EXPECT_NE(problems[0].message.find("at the start the object penetrates the pusher's"), std::string::npos)
+        << text.str() << Joined(problems);
+    ++tried;
+  }
+}
+
+// Issue 10, item 7: every size and position is checked against the physical ranges, located, with
+// the range in the message (huge values used to reach the geometry as internal errors).
+TEST(ParseSimulation, ValuesOutsideThePhysicalRanges) {
+  ExpectProblems(Edited("[0.12, 0.033]", "[0.12, 1e308]"),
+                 {{3, 22, "object.dimensions[1]: radius must be in [0.001, 1] m, got 1e+308"}});
+  ExpectProblems(Edited("[0.12, 0.033]", "[1e-300, 0.033]"),
+                 {{3, 16, "object.dimensions[0]: height must be in [0.001, 1] m, got 1e-300"}});
+  ExpectProblems(Edited("[0.06, 0.13]", "[1e308, 0.13]"),
+                 {{4, 21, "object.pose.position[0]: must be in [-100, 100] m, got 1e+308"}});
+  ExpectProblems(Edited("yaw: 0", "yaw: 1e308"), {{4, 39, "object.pose.yaw: must be in [-1000, 1000] rad, got 1e+308"}});
+  ExpectProblems(Edited("aperture: 0.16", "aperture: 1e308"),
+                 {{8, 13, "pusher.aperture: must be in [0.001, 1] m, got 1e+308"}});
+  ExpectProblems(Edited("start: [0, 0]", "start: [0, -1e308]"),
+                 {{10, 14, "motion.start[1]: must be in [-100, 100] m, got -1e+308"}});
+  ExpectProblems(Edited("direction: [0, 1]", "direction: 1e308"),
+                 {{11, 14, "motion.direction: must be in [-1000, 1000] rad, got 1e+308"}});
+  ExpectProblems(Edited("distance: 0.2", "distance: 1e308"),
+                 {{12, 13, "motion.distance: must be in [0.001, 1] m, got 1e+308"}});
+  ExpectProblems(Edited("mu: 0.5", "mu: 1e308"), {{14, 7, "physics.mu: must be in [0, 10], got 1e+308"}});
+  ExpectProblems(Edited("pressure: uniform", "c: 1e308"), {{15, 6, "physics.c: must be in [0.0001, 1] m, got 1e+308"}});
+  ExpectProblems(Edited("pressure: uniform", "pressure: uniform\n  cof_offset: [1e308, 0]"),
+                 {{16, 16, "physics.cof_offset[0]: must be in [-100, 100] m, got 1e+308"}});
+  ExpectProblems(std::string(kBase) + "options: {step: 1}\n",
+                 {{16, 17, "options.step: must be in [1e-09, 0.01] m, got 1"}});
+  ExpectProblems(std::string(kBase) + "options: {contact_tolerance: 1e308}\n",
+                 {{16, 30, "options.contact_tolerance: must be in [1e-09, 0.001] m, got 1e+308"}});
+  const std::string circle = Edited("  type: hand\n  hand: ../hands/barrett.yaml\n  aperture: 0.16\n",
+                                    "  type: circle\n  radius: 1e308\n");
+  ExpectProblems(circle, {{7, 11, "pusher.radius: must be in [0.001, 1] m, got 1e+308"}});
+  // The box 1e19 m long overlapping the hand that passed the start check: refused where it is given.
+  const std::string box = Edited("type: cylinder", "type: box", Edited("[0.12, 0.033]", "[1e19, 0.06, 0.2]"));
+  ExpectProblems(Edited("[0.06, 0.13]", "[0.0, 0.02]", box),
+                 {{3, 16, "object.dimensions[0]: x must be in [0.001, 1] m, got 1e+19"}});
 }
 
 TEST(ParseSimulation, MalformedDocuments) {
@@ -359,7 +564,7 @@ TEST(ParseSimulation, EveryProblemIsReportedSorted) {
   text = Edited("type: hand", "type: paddle", text);
   text = Edited("distance: 0.2", "distanse: 0.2", text);
   text = Edited("pressure: uniform", "pressure: soft", text);
-  ExpectProblems(text, {{3, 22, "object.dimensions[1]: radius must be > 0, got -0.033"},
+  ExpectProblems(text, {{3, 22, "object.dimensions[1]: radius must be in [0.001, 1] m, got -0.033"},
                         {6, 9, "pusher.type: unknown pusher type 'paddle' (allowed: circle, hand)"},
                         {10, 3, "motion: missing field 'distance'"},
                         {12, 3, "motion: unknown field 'distanse' (did you mean 'distance'?)"},
