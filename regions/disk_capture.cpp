@@ -28,6 +28,11 @@ constexpr double kMinTolerance = 1e-6;
 constexpr double kMinPiece = 1e-9;
 /// Vertical clearance required between the top and bottom chains of a piece.
 constexpr double kClearance = 1e-9;
+/// The fingertip band is cut at a contact angle of at least this (rad). Below the cut the top is
+/// so steep in x (slope up to 2 / alpha, as d* grows like -log(alpha)) that rounding an x near
+/// the fingertip (1e-16 m) would move it by more than the clearance: long pushes reach such
+/// angles (alpha ~ 1e-8 at d = 1.7 m for a 3.3 cm can) and gave self-intersecting rings.
+constexpr double kMinCutAngle = 1e-5;
 
 /// Intersection of the lines p + s u and q + t v (not parallel).
 Vec2 LineIntersection(const Vec2& p, const Vec2& u, const Vec2& q, const Vec2& v) {
@@ -113,14 +118,18 @@ double DiskCapture::RequiredTravel(double x, double y) const {
 DiskCapture::InnerPolygonResult DiskCapture::InnerPolygon(double distance, double tolerance) const {
   PUSHGRASP_REQUIRE(std::isfinite(distance), "push distance must be finite");
   PUSHGRASP_REQUIRE(tolerance > 0, "tolerance must be > 0");
-  tolerance = std::max(tolerance, kMinTolerance);
+  const double g = GapHalfWidth(), R = radius_, L = tip_y_, rho = rho_, h = half_aperture_;
+  // The band stops at alpha_cut (a cut of the piece grid, independent of d). Every pose it loses,
+  // arc(alpha) + (0, t) with alpha < alpha_cut and t <= H(alpha) <= H(alpha_cut), lies within
+  // rho alpha_cut = tolerance / 4 of the captured pose arc(alpha_cut) + (0, t).
+  tolerance = std::max({tolerance, kMinTolerance, 4 * rho * kMinCutAngle});
+  const double alpha_cut = std::min(M_PI / 4, tolerance / (4 * rho)), cut_gap = rho * alpha_cut;
   InnerPolygonResult result;
   const double d = distance - kMargin;  // the travel the top chain is computed for
   if (!(d > 2 * kMargin)) {
     result.certified_gap = INFINITY;  // C(a, d) is at most a sliver on the palm line
     return result;
   }
-  const double g = GapHalfWidth(), R = radius_, L = tip_y_, rho = rho_, h = half_aperture_;
   const double slide_budget = d - (L - R);  // travel left for sliding round a fingertip
   const double mu = push_.mu, k = push_.K();
 
@@ -150,9 +159,11 @@ DiskCapture::InnerPolygonResult DiskCapture::InnerPolygon(double distance, doubl
     const double bottom_gap = rho * (1 / std::cos(span / 2) - 1);
     return std::array<double, 2>{top_gap, bottom_gap};
   };
+  // The piece next to the cut also pays for the poses lost beyond it.
   auto fine_enough = [&](double a, double b) {
     const auto [top_gap, bottom_gap] = piece_gaps(a, b);
-    return 2 * (top_gap + bottom_gap) + 4 * kMargin <= tolerance || b - a <= kMinPiece;
+    return 2 * (top_gap + bottom_gap) + 4 * kMargin + (a == alpha_cut ? cut_gap : 0) <= tolerance ||
+           b - a <= kMinPiece;
   };
 
   // Chains in x-increasing order (alpha decreasing), margins applied.
@@ -174,7 +185,8 @@ DiskCapture::InnerPolygonResult DiskCapture::InnerPolygon(double distance, doubl
     }
     upper.push_back(top(a));
     const auto [top_gap, bottom_gap] = piece_gaps(a, b);
-    certified_gap = std::max(certified_gap, 2 * (top_gap + bottom_gap) + 4 * kMargin);
+    const double piece_gap = 2 * (top_gap + bottom_gap) + 4 * kMargin;
+    certified_gap = std::max(certified_gap, piece_gap);
     // Walk the breakpoints of both chains; stop where the top comes within kClearance of the
     // bottom. Lost beyond that: poses of height H <= top gap + bottom gap over an arc
     // rho (alpha* - alpha_c) <= H q <= H (H' = rho / q), all within 2 (top + bottom gap).
@@ -202,22 +214,23 @@ DiskCapture::InnerPolygonResult DiskCapture::InnerPolygon(double distance, doubl
         if (v.x() == xs[i] && v != upper.front()) top_chain.push_back(v);
       }
     }
+    if (a == alpha_cut) certified_gap = std::max(certified_gap, piece_gap + cut_gap);
     return true;
   };
   // Pieces from alpha = pi/2 (next to the gap) outwards, refining each cell depth first.
   std::vector<double> cuts = {M_PI / 2};
   for (const double c : {alpha_s, alpha_v}) {
-    if (c > 0 && c < cuts.back()) cuts.push_back(c);
+    if (c > alpha_cut && c < cuts.back()) cuts.push_back(c);
   }
   std::function<bool(double, double)> refine = [&](double a, double b) {
     if (!fine_enough(a, b)) return refine((a + b) / 2, b) && refine(a, (a + b) / 2);
     return emit(a, b);
   };
   for (std::size_t i = 0; band_open; ++i) {
-    // Below the last cut the cells halve towards alpha = 0, where d* diverges.
+    // Below the last cut the cells halve towards alpha = 0, where d* diverges, down to alpha_cut.
     const double b = i + 1 < cuts.size() ? cuts[i] : cuts.back() * std::ldexp(1.0, -static_cast<int>(i + 1 - cuts.size()));
-    const double a = i + 1 < cuts.size() ? cuts[i + 1] : b / 2;
-    if (!refine(a, b)) break;
+    const double a = std::max(alpha_cut, i + 1 < cuts.size() ? cuts[i + 1] : b / 2);
+    if (!refine(a, b) || a == alpha_cut) break;
   }
 
   // The right half of the boundary: up the gap edge, out along the bottom of the fingertip band,

@@ -19,7 +19,10 @@
 /// arc raised by H(alpha) = d - d*(alpha); as a function of x it is concave everywhere except on
 /// the sticking branch with tan(alpha) > 1/sqrt(k) (only when mu_hi > sqrt(k)), where it is
 /// convex. InnerPolygon uses chords on the concave stretches, tangent lines on the convex one
-/// and tangent lines below the fingertip arc, so the polygon lies inside the exact region.
+/// and tangent lines below the fingertip arc, so the polygon lies inside the exact region. The
+/// fingertip band is cut at the contact angle tolerance / (4 rho): d* diverges as alpha -> 0, so
+/// long pushes reach angles where the top is too steep to place vertices on (alpha ~ 1e-8 at
+/// d = 1.7 m); the poses beyond the cut lie within a quarter of the tolerance of those kept.
 
 #include <optional>
 
@@ -65,7 +68,8 @@ class DiskCapture {
     int pieces = 0;                ///< vertices of each fingertip band's bottom chain
   };
   /// Inner polygon of C(a, d) (positions of the centre), refined until the certified gap is at
-  /// most `tolerance` (> 0; values below 1e-6 m are raised to it).
+  /// most `tolerance` (> 0; values below max(1e-6, 4e-5 rho) m are raised to it, rho = R +
+  /// finger_radius). The cost does not grow with d: about 300 vertices at the default 0.1 mm.
   InnerPolygonResult InnerPolygon(double distance, double tolerance) const;
 
  private:

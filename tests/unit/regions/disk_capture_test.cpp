@@ -5,8 +5,10 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <random>
 
+#include "geometry/physical_limits.hpp"
 #include "regions/disk_capture.hpp"
 #include "support/hand.hpp"
 #include "support/sampling.hpp"
@@ -124,6 +126,65 @@ TEST(DiskCaptureTest, LongerPushesCaptureMore) {
     const PolygonSet region = capture.InnerPolygon(d, 1e-4).polygon;
     EXPECT_TRUE(region.Contains(previous)) << "d = " << d;
     previous = region;
+  }
+}
+
+// Every radius the hand takes, at every aperture and every push distance the command line
+// accepts (up to limits::kMaxPushDistance), gives a valid polygon within its certified gap, in
+// milliseconds. Long pushes used to reach contact angles ~1e-8 rad next to the fingertip's top,
+// where the band's end was placed by rounding: self-intersecting rings from d = 1 m (r = 1 cm).
+TEST(DiskCaptureTest, EveryRadiusApertureAndDistanceUpToTheLimitGivesAValidPolygon) {
+  const HandGeometry hand = Hand();
+  const double largest = hand.finger_length - hand.finger_radius;  // the fingers' limit
+  double slowest_ms = 0;
+  for (const double radius : {limits::kMinObjectSize, 0.005, 0.01, 0.02, kCanRadius, 0.05, 0.07, largest}) {
+    for (const double aperture : hand.apertures) {
+      if (aperture / 2 - hand.finger_radius <= radius) continue;  // the disk cannot pass
+      const DiskCapture capture(radius, hand, aperture, 1.0, radius);
+      PolygonSet previous;
+      for (int k = 1; k <= 10; ++k) {
+        const double d = limits::kMaxPushDistance * k / 10;
+        const auto t0 = std::chrono::steady_clock::now();
+        DiskCapture::InnerPolygonResult inner;
+        ASSERT_NO_THROW(inner = capture.InnerPolygon(d, 1e-4)) << "r " << radius << " a " << aperture << " d " << d;
+        slowest_ms = std::max(slowest_ms,
+                              std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+        EXPECT_LE(inner.certified_gap, 1e-4) << "r " << radius << " a " << aperture << " d " << d;
+        if (k % 5 == 0) {
+          EXPECT_TRUE(inner.polygon.Contains(previous)) << "r " << radius << " a " << aperture << " d " << d;
+          previous = inner.polygon;
+        }
+        for (const auto& polygon : inner.polygon.ToDoubles()) {
+          for (const Vec2& v : polygon.outer) {
+            ASSERT_LE(capture.RequiredTravel(v.x(), v.y()), d) << "r " << radius << " a " << aperture << " d " << d;
+          }
+        }
+      }
+    }
+  }
+  std::cout << "slowest polygon: " << slowest_ms << " ms\n";
+  EXPECT_LT(slowest_ms, 2000.0);
+}
+
+// Every captured pose of a push beyond the band's cut (d = 1 m reaches it) is within the
+// certified gap: the poses lost next to the fingertip's top are paid for.
+TEST(DiskCaptureTest, PosesBeyondTheCutAreWithinTheCertifiedGap) {
+  std::mt19937_64 rng(10);
+  for (const double tolerance : {1e-4, 1e-3}) {
+    const DiskCapture capture(0.01, Hand(), 0.16, 1.0, 0.01);
+    const double d = limits::kMaxPushDistance;
+    const auto inner = capture.InnerPolygon(d, tolerance);
+    EXPECT_LE(inner.certified_gap, tolerance);
+    const PolygonSet grown = inner.polygon.DilatedByDisk(inner.certified_gap * 1.001, Bound::kOuter);
+    // Poses next to the fingertip's top, where the band is cut: x within 1 mm of a/2.
+    int checked = 0;
+    while (checked < 2000) {
+      const double x = Uniform(rng, capture.HalfWidth() - 1e-3, capture.HalfWidth());
+      const double y = Uniform(rng, 0, capture.radius() + 0.1 + d);
+      if (!(capture.RequiredTravel(x, y) <= d)) continue;
+      ++checked;
+      ASSERT_TRUE(grown.ContainsPoint({x, y})) << "tolerance " << tolerance << " at " << x << ", " << y;
+    }
   }
 }
 
