@@ -2,6 +2,7 @@
 # in-process; the executable only forwards argv.
 add_library(pushgrasp_cli
   pushgrasp/cli.cpp
+  pushgrasp/arguments.cpp
   pushgrasp/output.cpp
   pushgrasp/regions_command.cpp
   pushgrasp/simulate_command.cpp

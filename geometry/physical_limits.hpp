@@ -36,4 +36,23 @@ inline constexpr double kMaxPushDistance = 1.0;
 /// Vertices of a support polygon: the exact region operations are polynomial in this.
 inline constexpr int kMaxSupportVertices = 1000;
 
+// The command line (apps/pushgrasp, `pushgrasp capture` and `robot`). ------------------------
+
+/// The shortest push or sweep distance (m): below a millimetre a capture region is a sliver on
+/// the palm line, and at 2 nm its certified gap is infinite.
+inline constexpr double kMinPushDistance = 1e-3;
+
+/// Pusher-object friction coefficients: [0, this]. Real ones are below 2; the mechanics are
+/// exact for any finite value, but sqrt(1 + mu^2) overflows near 1e154.
+inline constexpr double kMaxFriction = 10.0;
+
+/// Limit-surface constants c (m): [this, kMaxObjectSize] before the check against the object's
+/// bounding radius; a tenth of the smallest object, below every default (a 1 mm cylinder: 0.33 mm).
+inline constexpr double kMinLimitSurfaceC = 1e-4;
+
+/// The certified gap asked of a cylinder's capture region (m): the polygon has about 300
+/// vertices at 0.1 mm, 20,000 at the finest.
+inline constexpr double kMinCaptureTolerance = 1e-5;
+inline constexpr double kMaxCaptureTolerance = 1e-2;
+
 }  // namespace pushgrasp::limits

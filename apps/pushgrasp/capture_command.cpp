@@ -8,6 +8,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "apps/pushgrasp/arguments.hpp"
 #include "apps/pushgrasp/cli.hpp"
 #include "apps/pushgrasp/drawing.hpp"
 #include "geometry/errors/contract.hpp"
@@ -40,9 +41,16 @@ struct CaptureSetup {
   regions::CaptureOptions options;
 };
 
+/// Upper bounds of --slices and --trajectories: what a box run meets in its worst case (README,
+/// "Limits of the command line").
+constexpr int kMaxSlices = 72;
+constexpr int kMaxTrajectories = 50;
+
+/// The numbers themselves are checked while parsing (arguments.hpp); this is their order.
 void RequireRange(const std::vector<double>& range, const std::string& option) {
-  if (range.size() != 2 || !std::isfinite(range[0]) || !std::isfinite(range[1]) || range[0] > range[1]) {
-    throw UsageError(option + " needs two finite numbers LO HI with LO <= HI");
+  if (range.size() != 2 || range[0] > range[1]) {
+    throw UsageError(option + " needs two numbers LO HI with LO <= HI, got " + General(range.at(0)) + " " +
+                     General(range.at(1)));
   }
 }
 
@@ -50,27 +58,14 @@ CaptureSetup Setup(const CaptureArguments& args) {
   if (args.action != "push-grasp" && args.action != "sweep") {
     throw UsageError("--action must be push-grasp or sweep, got '" + args.action + "'");
   }
+  // Every number is in its range already (RegisterCapture's validators); the object must be one.
   const bool cylinder = args.cylinder_radius != 0, box = !args.box_size.empty();
   if (cylinder == box) throw UsageError("give exactly one object: --cylinder RADIUS or --box SX SY");
-  auto positive = [](double v, const std::string& what) {
-    if (!(std::isfinite(v) && v > 0)) throw UsageError(what + " must be a finite number > 0, got " + General(v));
-  };
-  positive(args.height, "--height");
-  if (cylinder) positive(args.cylinder_radius, "--cylinder");
-  if (box) {
-    if (args.box_size.size() != 2) throw UsageError("--box needs two sizes SX SY");
-    positive(args.box_size[0], "--box SX");
-    positive(args.box_size[1], "--box SY");
-  }
-  positive(args.aperture, "--aperture");
-  if (!(std::isfinite(args.distance) && args.distance >= 0)) {
-    throw UsageError("--distance must be a finite number >= 0, got " + General(args.distance));
-  }
+  if (box && args.box_size.size() != 2) throw UsageError("--box needs two sizes SX SY");
   if (args.action == "sweep" && box && args.distance > regions::BoxCaptureOptions{}.max_travel_after_contact) {
     throw UsageError("--distance: box sweep regions are traced for sweeps up to " +
                      General(regions::BoxCaptureOptions{}.max_travel_after_contact) + " m, got " + General(args.distance));
   }
-  positive(args.tolerance, "--tolerance");
   RequireRange(args.mu, "--mu");
   if (!args.c.empty()) RequireRange(args.c, "--c");
   CaptureSetup setup{args.action == "sweep",
@@ -288,19 +283,46 @@ CLI::App* RegisterCapture(CLI::App& app, CaptureArguments& args) {
       "--action sweep gives the sweep capture region instead (paper, Fig. 5c): the poses a sweep of distance d with\n"
       "the outer side of the hand touches and keeps on its surface (sweep frame: +y the sweep direction).\n\n"
       "Exit codes: 0 ok; 2 bad arguments or a bad hand file; 1 an internal error or an unwritable output.");
-  capture->add_option("--cylinder", args.cylinder_radius, "a cylinder of this radius (m)")->type_name("R");
-  capture->add_option("--box", args.box_size, "a box with these side lengths (m)")->expected(2)->type_name("SX SY");
-  capture->add_option("--height", args.height, "object height (m); does not change the region")->capture_default_str();
-  capture->add_option("--hand", args.hand, "hand description file (YAML)")->capture_default_str()->type_name("PATH");
+  capture->add_option("--cylinder", args.cylinder_radius, "a cylinder of this radius (m)")->type_name("R")->check(ObjectSize());
+  capture->add_option("--box", args.box_size, "a box with these side lengths (m)")
+      ->expected(2)
+      ->type_name("SX SY")
+      ->check(ObjectSize());
+  capture->add_option("--height", args.height, "object height (m); does not change the region")
+      ->capture_default_str()
+      ->check(ObjectSize());
+  capture->add_option("--hand", args.hand, "hand description file (YAML)")
+      ->capture_default_str()
+      ->type_name("PATH")
+      ->check(FileName());
   capture->add_option("--action", args.action, "push-grasp (hand frame) or sweep (sweep frame)")->capture_default_str();
-  capture->add_option("--aperture", args.aperture, "hand aperture a (m): distance between the finger axes")->required();
-  capture->add_option("--distance", args.distance, "push distance d (m)")->required();
-  capture->add_option("--mu", args.mu, "pusher-object friction range")->expected(2)->type_name("LO HI")->capture_default_str();
-  capture->add_option("--c", args.c, "limit-surface constant range (m); default: the shape's")->expected(2)->type_name("LO HI");
-  capture->add_option("--tolerance", args.tolerance, "cylinders: certified gap (m)")->capture_default_str();
-  capture->add_option("--slices", args.slices, "boxes: theta slices over [-pi, pi]")->capture_default_str();
-  capture->add_option("--theta", args.theta, "boxes: the orientation whose slice is drawn (rad)")->capture_default_str();
-  capture->add_option("--trajectories", args.trajectories, "simulated starts drawn")->capture_default_str();
+  capture->add_option("--aperture", args.aperture, "hand aperture a (m): distance between the finger axes")
+      ->required()
+      ->check(HandSize());
+  capture->add_option("--distance", args.distance, "push distance d (m); box sweeps up to 0.3")
+      ->required()
+      ->check(PushDistance());
+  capture->add_option("--mu", args.mu, "pusher-object friction range")
+      ->expected(2)
+      ->type_name("LO HI")
+      ->capture_default_str()
+      ->check(Friction());
+  capture->add_option("--c", args.c, "limit-surface constant range (m); default: the shape's")
+      ->expected(2)
+      ->type_name("LO HI")
+      ->check(LimitSurfaceC());
+  capture->add_option("--tolerance", args.tolerance, "cylinders: certified gap (m)")
+      ->capture_default_str()
+      ->check(CaptureTolerance());
+  capture->add_option("--slices", args.slices, "boxes: theta slices over [-pi, pi]")
+      ->capture_default_str()
+      ->check(IntegerIn(1, kMaxSlices));
+  capture->add_option("--theta", args.theta, "boxes: the orientation whose slice is drawn (rad)")
+      ->capture_default_str()
+      ->check(Angle());
+  capture->add_option("--trajectories", args.trajectories, "simulated starts drawn")
+      ->capture_default_str()
+      ->check(IntegerIn(0, kMaxTrajectories));
   capture->add_option("--json", args.json, "where to write the region and its parameters")->capture_default_str()->type_name("PATH");
   capture->add_option("--svg", args.svg, "where to write the picture")->capture_default_str()->type_name("PATH");
   return capture;
@@ -308,8 +330,6 @@ CLI::App* RegisterCapture(CLI::App& app, CaptureArguments& args) {
 
 int RunCapture(const CaptureArguments& args, std::ostream& out) {
   CheckOutputPaths({{"--json", args.json}, {"--svg", args.svg}});
-  if (args.slices < 1 || args.slices > 720) throw UsageError("--slices must be in [1, 720]");
-  if (args.trajectories < 0 || args.trajectories > 50) throw UsageError("--trajectories must be in [0, 50]");
   std::optional<CaptureSetup> setup;
   std::optional<regions::PushGraspCapture> push_grasp;
   std::optional<regions::SweepCapture> sweep;

@@ -7,6 +7,7 @@
 #include <memory>
 #include <optional>
 
+#include "apps/pushgrasp/arguments.hpp"
 #include "apps/pushgrasp/cli.hpp"
 #include "apps/pushgrasp/drawing.hpp"
 #include "geometry/polygon_set.hpp"
@@ -29,6 +30,9 @@ Json PoseJson(const Eigen::Isometry3d& pose) {
   return {{"position", {pose.translation().x(), pose.translation().y(), pose.translation().z()}},
           {"orientation", {q.x(), q.y(), q.z(), q.w()}}};  // MoveIt's order
 }
+
+/// A joint limit: null for none (continuous joints: -inf, inf; JSON has no infinity).
+Json LimitJson(double limit) { return std::isfinite(limit) ? Json(limit) : Json(nullptr); }
 
 std::string Vector(const Eigen::Vector3d& v) {
   return "(" + Fixed(v.x(), 4) + ", " + Fixed(v.y(), 4) + ", " + Fixed(v.z(), 4) + ")";
@@ -62,21 +66,32 @@ CLI::App* RegisterRobot(CLI::App& app, RobotArguments& args) {
       "  pushgrasp robot data/robots/wam.yaml --q 0 0.9 0 1.6 0 0.6 0 --svg out/robot.svg\n\n"
       "Exit codes: 0 ok; 2 bad arguments or a bad robot, URDF, mesh or hand file; 1 an internal error or an\n"
       "unwritable output.");
-  robot->add_option("robot", args.robot, "robot description file (YAML)")->capture_default_str();
+  robot->add_option("robot", args.robot, "robot description file (YAML); not with --scene")
+      ->capture_default_str()
+      ->check(FileName())
+      ->each([&args](const std::string&) { args.robot_given = true; });
   robot->add_option("--scene", args.scene, "take the robot and its base from this scene, draw it, check penetrations")
-      ->type_name("PATH");
-  robot->add_option("--q", args.q, "the chain's joint values (rad or m), base to tool; default all 0")->type_name("Q...");
-  robot->add_option("--base", args.base, "the base pose in the world: x y (m) yaw (rad)")->expected(3)->type_name("X Y YAW");
+      ->type_name("PATH")
+      ->check(FileName());
+  robot->add_option("--q", args.q, "the chain's joint values (rad or m), base to tool; default all 0")
+      ->type_name("Q...")
+      ->check(Angle());
+  robot->add_option("--base", args.base, "the base pose in the world: x y (m) yaw (rad)")
+      ->expected(3)
+      ->type_name("X Y YAW")
+      ->check(Coordinate("X").application_index(0))
+      ->check(Coordinate("Y").application_index(1))
+      ->check(Angle("YAW").application_index(2));
   robot->add_option("--json", args.json, "where to write the link poses")->capture_default_str()->type_name("PATH");
   robot->add_option("--svg", args.svg, "where to write the top-down picture")->capture_default_str()->type_name("PATH");
   return robot;
 }
 
 int RunRobot(const RobotArguments& args, std::ostream& out) {
-  CheckOutputPaths({{"--json", args.json}, {"--svg", args.svg}});
-  for (const double b : args.base) {
-    if (!std::isfinite(b)) throw UsageError("--base needs three finite numbers X Y YAW");
+  if (args.robot_given && !args.scene.empty()) {
+    throw UsageError("give a robot description file or --scene (whose robot section names one), not both");
   }
+  CheckOutputPaths({{"--json", args.json}, {"--svg", args.svg}});
   std::optional<planner::Scene> scene;
   std::string description = args.robot;
   Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
@@ -165,13 +180,13 @@ int RunRobot(const RobotArguments& args, std::ostream& out) {
   Json joints = Json::array();
   for (int k = 0; k < chain.Dof(); ++k) {
     joints.push_back({{"name", chain.JointNames()[static_cast<std::size_t>(k)]},
-                      {"lower", chain.Lower()[k]},
-                      {"upper", chain.Upper()[k]},
+                      {"lower", LimitJson(chain.Lower()[k])},
+                      {"upper", LimitJson(chain.Upper()[k])},
                       {"max_velocity", chain.MaxVelocity()[k]},
                       {"q", q[k]}});
   }
   const Json json = {{"robot", robot.description.name},
-                     {"description", args.robot},
+                     {"description", description},
                      {"urdf", robot.description.urdf.string()},
                      {"base_link", chain.BaseLink()},
                      {"tool_link", chain.ToolLink()},

@@ -17,6 +17,7 @@ namespace pushgrasp::apps {
 
 struct RobotArguments {
   std::string robot = "data/robots/wam.yaml";
+  bool robot_given = false;                   ///< the robot file was named (not with `scene`)
   std::string scene;                          ///< optional: robot, base and obstacles from a scene
   std::vector<double> q;                      ///< chain joint values; empty: all zero
   std::vector<double> base = {0.0, 0.0, 0.0};  ///< x, y (m) and yaw (rad) of the base in the world

@@ -101,14 +101,20 @@ TEST_F(CaptureCommandTest, CylinderSweepRegionIsWrittenInTheSweepFrame) {
 
 TEST_F(CaptureCommandTest, BadInputGivesExitCode2AndWritesNothing) {
   const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
-      {{"--cylinder", "-0.01", "--aperture", "0.16", "--distance", "0.1"}, "--cylinder must be a finite number > 0"},
-      {{"--box", "0.1", "0", "--aperture", "0.16", "--distance", "0.1"}, "--box SY must be a finite number > 0"},
+      {{"--cylinder", "-0.01", "--aperture", "0.16", "--distance", "0.1"}, "--cylinder: must be a number in [0.001, 1] m, got '-0.01'"},
+      {{"--box", "0.1", "0", "--aperture", "0.16", "--distance", "0.1"}, "--box: must be a number in [0.001, 1] m, got '0'"},
       {{"--cylinder", "0.033", "--box", "0.1", "0.06", "--aperture", "0.16", "--distance", "0.1"}, "exactly one object"},
       {{"--aperture", "0.16", "--distance", "0.1"}, "exactly one object"},
       {{"--cylinder", "0.033", "--aperture", "0.08", "--distance", "0.1"}, "too small for a disk"},
       {{"--box", "0.10", "0.07", "--aperture", "0.08", "--distance", "0.1"}, "too small for box"},
       {{"--cylinder", "0.033", "--aperture", "0.5", "--distance", "0.1"}, "aperture"},
-      {{"--cylinder", "0.033", "--aperture", "0.16", "--distance", "-1"}, "--distance must be"},
+      {{"--cylinder", "0.033", "--aperture", "0.16", "--distance", "-1"}, "--distance: must be a number in [0.001, 1] m"},
+      {{"--cylinder", "0.033", "--aperture", "0.16", "--distance", "0.1", "--tolerance", "0"}, "--tolerance: must be"},
+      {{"--cylinder", "0.033", "--aperture", "0.16", "--distance", "0.1", "--mu", "0", "1e308"}, "--mu: must be"},
+      {{"--cylinder", "0.033", "--aperture", "0.16", "--distance", "0.1", "--c", "0.01", "inf"}, "--c: must be"},
+      {{"--cylinder", "0.033", "--aperture", "0.16", "--distance", "0.1", "--height", "0x10"}, "--height: must be"},
+      {{"--cylinder", "0.033", "--aperture", "0.16", "--distance", "0.1", "--slices", "2.5"}, "--slices: must be an integer"},
+      {{"--cylinder", "0.033", "--aperture", "0.16", "--distance", "0.1", "--trajectories", "-1"}, "--trajectories: must be"},
       {{"--cylinder", "0.033", "--aperture", "0.16", "--distance", "0.1", "--mu", "1", "0"}, "--mu needs"},
       {{"--cylinder", "0.033", "--aperture", "0.16", "--distance", "0.1", "--c", "0.01", "0.5"}, "bounding radius"},
       {{"--cylinder", "0.033", "--aperture", "0.16"}, "--distance is required"},
@@ -119,6 +125,21 @@ TEST_F(CaptureCommandTest, BadInputGivesExitCode2AndWritesNothing) {
     EXPECT_EQ(Run(args), kExitBadInput) << message;
     EXPECT_NE(err_.str().find(message), std::string::npos) << "expected '" << message << "' in: " << err_.str();
     EXPECT_TRUE(NothingWritten()) << message;
+  }
+}
+
+// Every distance up to the limit (1 m) works: long pushes used to end in "internal error: ring:
+// self-intersecting" (issue 10, item 6), and the written tolerance is a number.
+TEST_F(CaptureCommandTest, LongPushesUpToTheLimitGiveARegion) {
+  for (const auto& [radius, distance] : std::vector<std::pair<std::string, std::string>>{
+           {"0.033", "1"}, {"0.033", "0.75"}, {"0.01", "1"}, {"0.001", "1"}, {"0.033", "0.001"}}) {
+    ASSERT_EQ(Run({"--cylinder", radius, "--aperture", "0.16", "--distance", distance}), kExitOk)
+        << radius << " " << distance << ": " << err_.str();
+    std::ifstream in(Json());
+    const nlohmann::json json = nlohmann::json::parse(in);
+    EXPECT_TRUE(json["tolerance"].is_number()) << radius << " " << distance;
+    EXPECT_LE(json["tolerance"].get<double>(), 1e-4) << radius << " " << distance;
+    EXPECT_GT(json["measure"].get<double>(), 0.0) << radius << " " << distance;
   }
 }
 

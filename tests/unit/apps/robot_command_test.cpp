@@ -16,6 +16,7 @@
 
 #include "apps/pushgrasp/cli.hpp"
 #include "planner/io/robot_file.hpp"
+#include "planner/io/scene_file.hpp"
 
 namespace pushgrasp::apps {
 namespace {
@@ -75,6 +76,7 @@ TEST_F(RobotCommandTest, WithASceneTheArmStandsOnItsBaseAndReportsWhatItPenetrat
   EXPECT_EQ(json["penetrations"]["objects"], nlohmann::json::array({"can"}));
   EXPECT_FALSE(json["penetrations"]["support"].get<bool>());
   EXPECT_NEAR(json["base_pose"]["position"][1].get<double>(), -0.7, 1e-12);  // the scene's base
+  EXPECT_EQ(json["description"], planner::LoadScene(scene.string()).robot->description);  // the scene's robot
   EXPECT_NE(out_.str().find("in scene 'tabletop': can"), std::string::npos) << out_.str();
   // Folded up, the arm touches nothing.
   ASSERT_EQ(Run({"--scene", scene.string(), "--q", "0", "-0.8", "0", "2.6", "0", "0.3", "0"}), kExitOk) << err_.str();
@@ -96,7 +98,12 @@ TEST_F(RobotCommandTest, BadInputGivesExitCode2AndWritesNothing) {
   const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
       {{kRobot.string(), "--q", "0", "0"}, "--q needs 7 values (7 chain joints), got 2"},
       {{kRobot.string(), "--q", "0", "0", "0", "4", "0", "0", "0"}, "--q: wam_j4 = 4 is outside its limits [-0.9, 3.1]"},
-      {{kRobot.string(), "--base", "0", "nan", "0"}, "--base needs three finite numbers"},
+      {{kRobot.string(), "--base", "0", "nan", "0"}, "--base: Y must be a number in [-100, 100] m, got 'nan'"},
+      {{kRobot.string(), "--base", "1e308", "0", "0"}, "--base: X must be a number in [-100, 100] m, got '1e308'"},
+      {{kRobot.string(), "--q", "0", "0", "0", "", "0", "0", "0"}, "--q: must be a number in [-1000, 1000] rad, got an empty argument"},
+      {{kRobot.string(), "--scene", (fs::path(PUSHGRASP_SOURCE_DATA_DIR) / "scenes" / "tabletop.yaml").string()},
+       "give a robot description file or --scene (whose robot section names one), not both"},
+      {{"--scene", ""}, "--scene: needs a file name"},
       {{bad.string()}, "robot.yaml:4:1: error: unknown field 'tool_lnk' (did you mean 'tool_link'?)"},
       {{(dir_ / "absent.yaml").string()}, "absent.yaml: error:"},
       {{"--scene", (fs::path(PUSHGRASP_SOURCE_DATA_DIR) / "scenes" / "tabletop.yaml").string(), "--base", "1", "0", "0"},
