@@ -72,7 +72,9 @@ Json RegionJson(const regions::PoseRegion<B, Frame>& region) {
 }
 
 /// `json` as the text of an output file: indented by one space, with a final newline. Invalid
-/// UTF-8 (a file name need not be valid) is replaced, not thrown on.
+/// UTF-8 (a file name need not be valid) is replaced, not thrown on. Throws std::logic_error
+/// (an internal error) naming the field if a number is not finite: JSON would hold it as null,
+/// and inputs are checked so that none can reach it.
 std::string JsonFileText(const Json& json);
 
 /// An output a command was asked for: the option naming it (for messages) and its path.
@@ -81,8 +83,10 @@ struct OutputPath {
   std::string path;
 };
 
-/// Throws UsageError unless every path is non-empty ("--svg and --json need a file name") and
-/// no two name the same file ("--svg and --json name the same file 'p'"). Call before any work.
+/// Throws UsageError unless every path is non-empty ("--svg and --json need a file name"), names
+/// a regular file or nothing yet (a directory, FIFO, socket or device is refused; a symbolic link
+/// is followed to its final target, which must be one of the two), and no two name the same file
+/// ("--svg and --json name the same file 'p'"). Opens nothing. Call before any work.
 void CheckOutputPaths(const std::vector<OutputPath>& outputs);
 
 /// One output file and its full contents.
@@ -91,9 +95,13 @@ struct OutputFile {
   std::string contents;
 };
 
-/// Writes every file or none: all temporaries (PATH.tmp) first, then the renames (which do not
-/// fail on one file system short of a vanished directory). Creates missing parent directories.
-/// Throws OutputError naming the path on failure, leaving no temporary behind.
+/// Writes every file or none: all temporaries first, then the renames (which do not fail on one
+/// file system short of a vanished directory). A path that is a symbolic link is written
+/// through: the temporary (TARGET.tmp, or TARGET.tmp.N if that exists) goes next to the link's
+/// final target and replaces it, so the link stays. Creates missing parent directories. Every
+/// write and the close are checked: throws OutputError naming the path and the reason (e.g. "No
+/// space left on device"), leaving no temporary behind; UsageError as CheckOutputPaths if a path
+/// has become something other than a regular file since.
 void WriteFilesAtomically(const std::vector<OutputFile>& files);
 
 /// Prints "wrote PATH" for each file.
