@@ -50,9 +50,13 @@ inline constexpr double kMaxFriction = 10.0;
 /// bounding radius; a tenth of the smallest object, below every default (a 1 mm cylinder: 0.33 mm).
 inline constexpr double kMinLimitSurfaceC = 1e-4;
 
-/// The certified gap asked of a cylinder's capture region (m): the polygon has about 300
-/// vertices at 0.1 mm, 20,000 at the finest.
+/// The certified gap asked of a cylinder's capture region (m): at most about 2,000 polygon
+/// vertices at 0.1 mm, 20,000 at the finest (0.3 s).
 inline constexpr double kMinCaptureTolerance = 1e-5;
 inline constexpr double kMaxCaptureTolerance = 1e-2;
+
+/// The longest side of a box whose sweep capture region is traced (m): the tracer's cost grows
+/// with the box (README, "Limits": 37 s of CPU time at 0.2 m, over 7 minutes at 1 m).
+inline constexpr double kMaxSweptBoxSize = 0.2;
 
 }  // namespace pushgrasp::limits

@@ -69,7 +69,8 @@ class DiskCapture {
   };
   /// Inner polygon of C(a, d) (positions of the centre), refined until the certified gap is at
   /// most `tolerance` (> 0; values below max(1e-6, 4e-5 rho) m are raised to it, rho = R +
-  /// finger_radius). The cost does not grow with d: about 300 vertices at the default 0.1 mm.
+  /// finger_radius). The cost stops growing with d at the band's cut: at 0.1 mm, about 400
+  /// vertices for d = 0.15 m and at most about 2,000 (1 m or more), under 20 ms.
   InnerPolygonResult InnerPolygon(double distance, double tolerance) const;
 
  private:

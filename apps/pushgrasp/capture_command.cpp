@@ -2,6 +2,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <memory>
@@ -12,6 +13,7 @@
 #include "apps/pushgrasp/cli.hpp"
 #include "apps/pushgrasp/drawing.hpp"
 #include "geometry/errors/contract.hpp"
+#include "geometry/physical_limits.hpp"
 #include "planner/io/hand_file.hpp"
 #include "regions/box_capture.hpp"
 #include "regions/capture_region.hpp"
@@ -62,6 +64,11 @@ CaptureSetup Setup(const CaptureArguments& args) {
   const bool cylinder = args.cylinder_radius != 0, box = !args.box_size.empty();
   if (cylinder == box) throw UsageError("give exactly one object: --cylinder RADIUS or --box SX SY");
   if (box && args.box_size.size() != 2) throw UsageError("--box needs two sizes SX SY");
+  if (args.action == "sweep" && box && std::max(args.box_size[0], args.box_size[1]) > limits::kMaxSweptBoxSize) {
+    throw UsageError("--box: box sweep regions are traced for sides up to " + General(limits::kMaxSweptBoxSize) +
+                     " m (the cost grows with the box), got " + General(args.box_size[0]) + " x " +
+                     General(args.box_size[1]));
+  }
   if (args.action == "sweep" && box && args.distance > regions::BoxCaptureOptions{}.max_travel_after_contact) {
     throw UsageError("--distance: box sweep regions are traced for sweeps up to " +
                      General(regions::BoxCaptureOptions{}.max_travel_after_contact) + " m, got " + General(args.distance));
@@ -277,8 +284,8 @@ CLI::App* RegisterCapture(CLI::App& app, CaptureArguments& args) {
   capture->footer(
       "C(a, d) is the set of object poses (hand frame: origin at the palm centre, +y the push direction) that a\n"
       "push of distance d with the hand at aperture a funnels between the fingers, for every parameter in the\n"
-      "ranges (an inner bound). Cylinders: exact closed form, certified to --tolerance. Boxes: traced with the\n"
-      "simulator per theta slice (seconds). Example:\n"
+      "ranges (an inner bound). Cylinders: exact closed form, certified to --tolerance (milliseconds). Boxes:\n"
+      "traced with the simulator per theta slice (one to three minutes; sweeps: seconds). Example:\n"
       "  pushgrasp capture --cylinder 0.033 --aperture 0.16 --distance 0.15 --svg out/capture.svg\n\n"
       "--action sweep gives the sweep capture region instead (paper, Fig. 5c): the poses a sweep of distance d with\n"
       "the outer side of the hand touches and keeps on its surface (sweep frame: +y the sweep direction).\n\n"
