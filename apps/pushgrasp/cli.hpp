@@ -17,9 +17,11 @@ inline constexpr int kExitBadInput = 2;
 /// Runs `pushgrasp` with `args` (the arguments after the program name): the summary goes to
 /// `out`, diagnostics to `err`, one per line as `file:line:column: error: message` (CLI problems
 /// as `pushgrasp: error: ...`). Subcommands: `regions SCENE.yaml [--svg PATH] [--json PATH]`.
-/// Everything is computed before anything is written, each file is written atomically (PATH.tmp,
-/// then a rename), and on bad input nothing is written. Returns kExitOk, kExitBadInput or
-/// kExitFailure; never throws.
+/// Arguments are checked while parsing (numbers against geometry/physical_limits.hpp, outputs are
+/// regular files or new; arguments.hpp, output.hpp). Everything is computed before anything is
+/// written, each file is written atomically (a temporary, then a rename; through symbolic links),
+/// and on bad input nothing is written. Returns kExitOk, kExitBadInput or kExitFailure; never
+/// throws.
 int RunPushgrasp(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 
 }  // namespace pushgrasp::apps
