@@ -190,13 +190,18 @@ SlicedRegion SlicedRegion::ChangedFrame(const geometry::RigidTransform2& X_BA) c
     for (const ThetaInterval& t : WrapToCircle(s.theta.lo + shift, s.theta.hi + shift)) out.push_back({t, xy});
   }
   // Endpoints that were shared (including the two sides of the seam at +-pi) can come out a few
-  // ulps apart after the shift and the re-wrap; make them shared again. The move is far below
-  // kThetaSlack, which every bound covers.
-  std::sort(out.begin(), out.end(), [](const Slice& x, const Slice& y) { return x.theta.lo < y.theta.lo; });
-  for (std::size_t i = 0; i + 1 < out.size(); ++i) {
-    if (std::abs(out[i].theta.hi - out[i + 1].theta.lo) <= kEndpointSnap) out[i].theta.hi = out[i + 1].theta.lo;
+  // ulps apart after the shift and the re-wrap.
+  return SlicedRegion(WithSharedEndpoints(std::move(out)));
+}
+
+std::vector<Slice> WithSharedEndpoints(std::vector<Slice> slices) {
+  std::sort(slices.begin(), slices.end(), [](const Slice& x, const Slice& y) { return x.theta.lo < y.theta.lo; });
+  for (std::size_t i = 0; i + 1 < slices.size(); ++i) {
+    if (std::abs(slices[i].theta.hi - slices[i + 1].theta.lo) <= kEndpointSnap) {
+      slices[i].theta.hi = slices[i + 1].theta.lo;
+    }
   }
-  return SlicedRegion(std::move(out));
+  return slices;
 }
 
 std::vector<PolygonSet> SweptFootprintPiecesOuter(const PolygonSet& footprint, const ThetaInterval& interval,

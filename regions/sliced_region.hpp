@@ -107,6 +107,13 @@ std::vector<ThetaInterval> UniformSlicing(int slices, bool rotationally_symmetri
 /// orientations modulo 2 pi; a width >= 2 pi gives the full circle.
 std::vector<ThetaInterval> WrapToCircle(double lo, double hi);
 
+/// `slices` sorted by theta, with endpoints that wrapping left a few ulps apart made shared again:
+/// slices cut from one interval and wrapped piece by piece (WrapToCircle) share their cuts before
+/// the wrap, but two cuts 2 pi apart (an interval covering every orientation) or a shift can come
+/// out an ulp apart after it, overlapping or leaving a hair-thin gap. Each end moves by at most
+/// 1e-13 rad, far below kThetaSlack, which every bound covers.
+std::vector<Slice> WithSharedEndpoints(std::vector<Slice> slices);
+
 /// The convex pieces whose union is the outer bound of the footprint swept over
 /// [lo - kThetaSlack, hi + kThetaSlack] (geometry::RotationSweepOuter, unmerged).
 std::vector<PolygonSet> SweptFootprintPiecesOuter(const PolygonSet& footprint, const ThetaInterval& interval,

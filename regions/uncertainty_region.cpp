@@ -83,7 +83,9 @@ OuterRegion<frames::World> UncertaintyRegionOuter(const ObjectShape& shape, cons
     const PolygonSet xy = cross_section(scale);
     for (const ThetaInterval& t : WrapToCircle(e.theta + a, e.theta + b)) slices.push_back({t, xy});
   }
-  return OuterRegion<frames::World>(SlicedRegion(std::move(slices)));
+  // When U spans every orientation, the first and the last cut are the same one, wrapped from
+  // opposite sides of the seam.
+  return OuterRegion<frames::World>(SlicedRegion(WithSharedEndpoints(std::move(slices))));
 }
 
 bool InUncertaintyEllipsoid(const ObjectShape& shape, const PoseGaussian& e, const UncertaintyOptions& o, double x,

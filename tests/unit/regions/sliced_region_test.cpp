@@ -115,6 +115,22 @@ TEST(UncertaintyTest, SlicesAndSymmetry) {
   EXPECT_LT(can_u.slices()[0].xy.Area(), M_PI * k2 * k2 * 0.02 * 0.01 * 1.01);
 }
 
+// A sigma_theta wide enough that U covers every orientation (k sigma_theta >= pi): the first and
+// the last cut are the same orientation, wrapped from opposite sides of the seam, and once came
+// out an ulp apart as overlapping slices ("SlicedRegion: slices 2 and 3 overlap" at yaw 0.9).
+TEST(UncertaintyTest, EveryOrientationCoveredAtAnyYaw) {
+  std::vector<double> yaws = {0.9, 1.413};
+  for (double yaw = -3.2; yaw <= 3.2; yaw += 0.0531) yaws.push_back(yaw);
+  for (const double yaw : yaws) {
+    const PoseGaussian e{0.1, 0.2, yaw, 0.01, 0.01, 1.0};
+    const SlicedRegion u = UncertaintyRegionOuter(ObjectShape::Box(0.1, 0.06, 0.2), e).Untyped();
+    u.CheckInvariants();
+    for (double theta = -M_PI; theta <= M_PI; theta += 0.01) {
+      ASSERT_TRUE(u.ContainsPose(0.1, 0.2, theta)) << "yaw " << yaw << ", theta " << theta;
+    }
+  }
+}
+
 TEST(UncertaintyTest, BadInputIsNamed) {
   try {
     UncertaintyRegionOuter(ObjectShape::Box(0.1, 0.1, 0.1), {0, 0, 0, -0.01, 0.01, 0.1});
