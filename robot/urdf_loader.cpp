@@ -55,7 +55,12 @@ std::string XmlErrorText(const tinyxml2::XMLDocument& doc) {
   const std::string full = doc.ErrorStr() ? doc.ErrorStr() : "";
   const std::size_t line = full.find("Line number=");
   const std::size_t detail = line == std::string::npos ? std::string::npos : full.find(": ", line);
-  if (detail != std::string::npos && detail + 2 < full.size()) name += " (" + full.substr(detail + 2) + ")";
+  // tinyxml2 quotes the file's text from the error on, newlines and all: one line, cut short.
+  constexpr std::size_t kMaxDetail = 60;
+  if (detail != std::string::npos && detail + 2 < full.size()) {
+    const std::string quoted = full.substr(detail + 2);
+    name += " (" + Printable(quoted.substr(0, kMaxDetail)) + (quoted.size() > kMaxDetail ? "...)" : ")");
+  }
   return name;
 }
 

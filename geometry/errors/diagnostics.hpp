@@ -5,10 +5,31 @@
 
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
 namespace pushgrasp {
+
+/// `text` with every ASCII control character (below 0x20, or DEL) shown as an escape ("\\n",
+/// "\\x1b"), so that a diagnostic quoting user text stays on one line whatever the text holds.
+inline std::string Printable(std::string_view text) {
+  static constexpr char kHex[] = "0123456789abcdef";
+  std::string printable;
+  for (const char c : text) {
+    const auto byte = static_cast<unsigned char>(c);
+    if (byte >= 0x20 && byte != 0x7f) {
+      printable += c;
+    } else if (c == '\n') {
+      printable += "\\n";
+    } else {
+      printable += "\\x";
+      printable += kHex[byte >> 4];
+      printable += kHex[byte & 0xf];
+    }
+  }
+  return printable;
+}
 
 /// One problem found in an input: where it is and what is wrong.
 struct Diagnostic {

@@ -24,10 +24,10 @@ std::string FormatNumber(double value) {
 }
 
 /// `text` for a message: at most 60 characters ("..." marks the cut), since attribute values and
-/// names in a hostile file can be megabytes long.
+/// names in a hostile file can be megabytes long, and on one line (control characters escaped).
 std::string Excerpt(std::string_view text) {
   constexpr std::size_t kMax = 60;
-  return text.size() <= kMax ? std::string(text) : std::string(text.substr(0, kMax - 3)) + "...";
+  return text.size() <= kMax ? Printable(text) : Printable(text.substr(0, kMax - 3)) + "...";
 }
 
 bool Contains(const Names& names, std::string_view name) {

@@ -41,8 +41,11 @@ auto Loaded(Load&& load) -> std::optional<decltype(load())> {
   try {
     return load();
   } catch (const InputError& refused) {
-    if (std::string(refused.what()).find("internal error") != std::string::npos) {
-      Finding(std::string("an internal error reported as an input error: ") + refused.what());
+    // A refusal says what is wrong, on one line per problem (quoted text is escaped).
+    for (const Diagnostic& d : refused.diagnostics()) {
+      if (d.message.empty() || d.message.find('\n') != std::string::npos) {
+        Finding("a diagnostic without a one-line message: '" + d.message + "'");
+      }
     }
     return std::nullopt;
   } catch (const Refusal&) {

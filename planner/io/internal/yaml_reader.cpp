@@ -45,22 +45,6 @@ bool IsUtf8(const std::string& text) {
   return true;
 }
 
-std::string Printable(const std::string& text) {
-  std::string printable;
-  for (const char c : text) {
-    if (!IsControl(c)) {
-      printable += c;
-    } else if (c == '\n') {
-      printable += "\\n";
-    } else {
-      char escape[8];
-      std::snprintf(escape, sizeof escape, "\\x%02x", static_cast<unsigned>(static_cast<unsigned char>(c)));
-      printable += escape;
-    }
-  }
-  return printable;
-}
-
 std::string Quoted(const std::string& text) {
   if (text.size() <= kMaxQuotedChars) return "'" + Printable(text) + "'";
   return "'" + Printable(text.substr(0, kMaxQuotedChars)) + "...'";
@@ -260,7 +244,7 @@ MapFields::MapFields(Reader& reader, Field map, std::initializer_list<const char
     const auto first =
         std::find_if(fields_.begin(), fields_.end(), [&](const Field& f) { return f.key.Scalar() == name; });
     if (first != fields_.end()) {
-      reader_.Error(key.Mark(), Prefix() + "duplicate field '" + name + "' (first given at line " +
+      reader_.Error(key.Mark(), Prefix() + "duplicate field " + Quoted(name) + " (first given at line " +
                                     std::to_string(first->key.Mark().line + 1) + ")");
       continue;
     }

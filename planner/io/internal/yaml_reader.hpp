@@ -66,8 +66,8 @@ bool IsControl(char c);
 /// Well-formed UTF-8 (no overlong forms, surrogates or code points past U+10FFFF).
 bool IsUtf8(const std::string& text);
 
-/// `text` with control characters shown as escapes, so that every diagnostic stays on one line.
-std::string Printable(const std::string& text);
+/// pushgrasp::Printable (geometry/errors/diagnostics.hpp) shows control characters as escapes.
+using pushgrasp::Printable;
 
 /// `text` quoted for a message, cut to kMaxQuotedChars.
 std::string Quoted(const std::string& text);

@@ -487,13 +487,13 @@ TEST(ParseSimulation, LongThinBoxesCrossingThePalmAreRefused) {
   std::mt19937 random(10);
   std::uniform_real_distribution<double> angle(-M_PI, M_PI), offset(-0.5, 0.5);
   const double sx = -98, sy = 97.5, push = 1000;  // the push direction's yaw, rad
-  const Pose2WP X_WP(sx, sy, geometry::WrapAngle(push - M_PI / 2));
+  const Pose2WP X_WP{sx, sy, geometry::WrapAngle(push - M_PI / 2)};
   int tried = 0;
   while (tried < 200) {
     const double theta = angle(random), x = offset(random) * 0.2, along = offset(random) * 0.8;
     if (std::abs(std::sin(theta)) < 0.3) continue;  // cross the palm line transversally
     // The box's axis crosses the palm line (y = 0 in P) at (x, 0), `along` from the box's centre.
-    const Pose2PO X_PO(x - along * std::cos(theta), -along * std::sin(theta), theta);
+    const Pose2PO X_PO{x - along * std::cos(theta), -along * std::sin(theta), theta};
     const geometry::Pose2WO X_WO = X_WP * X_PO;
     std::ostringstream text;
     text << std::setprecision(17) << "object:\n  type: box\n  dimensions: [1, 0.001, 0.2]\n  pose: {position: ["
