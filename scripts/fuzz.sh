@@ -18,6 +18,6 @@ for target in "${targets[@]}"; do
   fi
   # The seeds are the ones the ctest entry uses: its command line, from CTestTestfile.cmake.
   echo "fuzz: $target for $seconds s"
-  PUSHGRASP_FUZZ_SECONDS=$seconds PUSHGRASP_FUZZ_CORPUS="$PWD/build-asan/fuzz-corpus/$target" \
+  PUSHGRASP_FUZZ_SECONDS=$seconds PUSHGRASP_FUZZ_SEED=${PUSHGRASP_FUZZ_SEED:-0} PUSHGRASP_FUZZ_CORPUS="$PWD/build-asan/fuzz-corpus/$target" \
     ctest --test-dir build-asan -R "^fuzz\.$target\$" --output-on-failure
 done

@@ -67,7 +67,10 @@ std::string FormatNumber(double value) {
 std::string CountOfNumbers(std::size_t n) { return std::to_string(n) + (n == 1 ? " number" : " numbers"); }
 
 std::string ChildPath(const std::string& parent, const std::string& key) {
-  return parent.empty() ? key : parent + "." + key;
+  // Keys can be the user's own names (package names): printable and short, like quoted text.
+  const std::string shown =
+      key.size() <= kMaxQuotedChars ? Printable(key) : Printable(key.substr(0, kMaxQuotedChars)) + "...";
+  return parent.empty() ? shown : parent + "." + shown;
 }
 
 Field Element(const Field& sequence, std::size_t index, const YAML::Node& value) {

@@ -81,7 +81,7 @@ std::string FormatNumber(double value);
 /// "1 number", "3 numbers".
 std::string CountOfNumbers(std::size_t n);
 
-/// "parent.key", or "key" at the root.
+/// "parent.key", or "key" at the root; the key printable and cut as Quoted cuts text.
 std::string ChildPath(const std::string& parent, const std::string& key);
 
 /// Element `index` (0-based) of the sequence `sequence`: path "sequence[index]", no key.
