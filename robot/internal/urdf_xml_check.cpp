@@ -8,6 +8,7 @@
 #include <set>
 #include <sstream>
 
+#include "geometry/errors/edit_distance.hpp"
 #include "geometry/physical_limits.hpp"
 
 namespace pushgrasp::robot::internal {
@@ -535,19 +536,7 @@ std::string NearestName(std::string_view name, const std::vector<std::string_vie
   bool best_preferred = false;
   for (const std::string_view candidate : candidates) {
     if (candidate == name) continue;
-    // Levenshtein distance by one row.
-    std::vector<std::size_t> row(candidate.size() + 1);
-    for (std::size_t j = 0; j <= candidate.size(); ++j) row[j] = j;
-    for (std::size_t i = 1; i <= name.size(); ++i) {
-      std::size_t diagonal = row[0];
-      row[0] = i;
-      for (std::size_t j = 1; j <= candidate.size(); ++j) {
-        const std::size_t above = row[j];
-        row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (name[i - 1] == candidate[j - 1] ? 0 : 1)});
-        diagonal = above;
-      }
-    }
-    const std::size_t distance = row[candidate.size()];
+    const std::size_t distance = EditDistance(name, candidate);
     const bool is_preferred = Contains(preferred, candidate);
     if (distance < best_distance || (distance == best_distance && is_preferred && !best_preferred)) {
       best = std::string(candidate);

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "geometry/errors/diagnostics.hpp"
+#include "geometry/errors/edit_distance.hpp"
 #include "geometry/physical_limits.hpp"
 #include "regions/mechanics/object_shape.hpp"
 
@@ -87,8 +88,8 @@ std::string ChildPath(const std::string& parent, const std::string& key);
 /// Element `index` (0-based) of the sequence `sequence`: path "sequence[index]", no key.
 Field Element(const Field& sequence, std::size_t index, const YAML::Node& value);
 
-/// Levenshtein distance (insertions, deletions, substitutions of single bytes).
-std::size_t EditDistance(const std::string& a, const std::string& b);
+/// pushgrasp::EditDistance (geometry/errors/edit_distance.hpp) ranks suggestions.
+using pushgrasp::EditDistance;
 
 /// "a, b, c".
 std::string JoinNames(const std::vector<std::string>& names);
