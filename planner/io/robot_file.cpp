@@ -3,7 +3,6 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cstddef>
-#include <limits>
 #include <optional>
 #include <stdexcept>
 #include <utility>
@@ -104,9 +103,8 @@ LoadedRobot LoadRobot(const std::string& path) {
   std::vector<Diagnostic> follow;  // the URDF's and the hand file's own, after this file's
   std::optional<robot::LoadedRobot> urdf;
   try {
-    // The URDF loader opens the file itself: refuse a FIFO or a device before it blocks on one
-    // (its own size limit stays its own).
-    CheckInputFile(description.urdf.string(), "URDF file", std::numeric_limits<std::size_t>::max());
+    // LoadUrdf reads through ReadInputFile: a FIFO or a device fails at once, without a line,
+    // and ReferencedFileFailed puts that at the `urdf` field.
     urdf.emplace(robot::LoadUrdf(description.urdf, description.packages));
   } catch (const InputError& e) {
     reader.ReferencedFileFailed(*marks.urdf, description.urdf.string(), "URDF file", e, follow);
