@@ -4,6 +4,12 @@ add_library(pushgrasp_planner
   scene.cpp
   collision_scene.cpp
   region_report.cpp
+  actions/action.cpp
+  actions/environment.cpp
+  actions/action_world.cpp
+  actions/hand_path.cpp
+  actions/push_grasp.cpp
+  actions/verify.cpp
 )
 add_library(pushgrasp::planner ALIAS pushgrasp_planner)
 target_link_libraries(pushgrasp_planner
@@ -19,6 +25,7 @@ add_library(pushgrasp_planner_io
   io/hand_file.cpp
   io/robot_file.cpp
   io/simulation_file.cpp
+  actions/scene_environment.cpp
 )
 add_library(pushgrasp::planner_io ALIAS pushgrasp_planner_io)
 target_link_libraries(pushgrasp_planner_io

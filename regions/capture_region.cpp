@@ -143,6 +143,15 @@ MinimumPushDistance PushGraspCapture::MinimumDistance(const OuterRegion<frames::
                                                         " m");
     return result;
   }
+  // The vertices usually decide (cylinders): try just above their lower bound first, which
+  // settles most successful queries with one containment test.
+  if (impl_->disk) {
+    const double d = std::min(max_distance, result.lower_bound + tolerance);
+    if (contains(d)) {
+      result.distance = d;
+      return result;
+    }
+  }
   if (!contains(max_distance)) {
     result.Fail(PushDistanceStatus::kNotCapturable,
                 "U is not inside the capture region even at the maximum push distance " +
@@ -153,7 +162,7 @@ MinimumPushDistance PushGraspCapture::MinimumDistance(const OuterRegion<frames::
   if (impl_->disk) {
     // Step up from the lower bound by growing multiples of the tolerance (the region's top is
     // within it of the exact one), then certify by exact containment.
-    for (double step = tolerance;; step *= 2) {
+    for (double step = 2 * tolerance;; step *= 2) {
       const double d = std::min(max_distance, result.lower_bound + step);
       if (d >= max_distance || contains(d)) {
         result.distance = d;

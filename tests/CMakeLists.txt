@@ -89,6 +89,14 @@ target_compile_definitions(planner_unit_tests PRIVATE
   PUSHGRASP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   PUSHGRASP_VERSION="${PROJECT_VERSION}")
 
+# The action library on small scenes with known answers, each through the re-check function.
+pushgrasp_test(action_tests
+  SOURCES unit/planner/actions/push_grasp_test.cpp
+  LIBS pushgrasp::planner pushgrasp::planner_io)
+target_compile_definitions(action_tests PRIVATE
+  PUSHGRASP_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+  PUSHGRASP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+
 # Scene cases with a known outcome, one folder each (tests/regression/README.md).
 add_subdirectory(regression)
 

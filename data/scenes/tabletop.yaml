@@ -37,13 +37,13 @@ objects:
     type: cylinder
     dimensions: [0.10, 0.04]
     pose:
-      position: [-0.06, -0.21]
+      position: [-0.30, -0.26]
     sigma: [0.01, 0.01, 0.05]
   - name: dumbbell                  # heavy: pushing it is not an option
     type: box
     dimensions: [0.25, 0.08, 0.08]
     pose:
-      position: [0.27, -0.19]
+      position: [0.40, 0.28]
       yaw: -0.5
     sigma: [0.01, 0.01, 0.05]
   - name: spice_jar

@@ -63,7 +63,7 @@ TEST(LoadHand, BarrettHand) {
   EXPECT_DOUBLE_EQ(hand.finger_radius, 0.012);
   EXPECT_DOUBLE_EQ(hand.finger_length, 0.09);
   EXPECT_DOUBLE_EQ(hand.wrist_length, 0.12);
-  EXPECT_DOUBLE_EQ(hand.pushing_height, 0.03);
+  EXPECT_DOUBLE_EQ(hand.pushing_height, 0.06);
   ASSERT_EQ(hand.apertures.size(), 9u);
   for (std::size_t i = 0; i < hand.apertures.size(); ++i) {
     EXPECT_DOUBLE_EQ(hand.apertures[i], 0.08 + 0.02 * static_cast<double>(i)) << i;

@@ -1,0 +1,111 @@
+#include "planner/actions/environment.hpp"
+
+#include <cmath>
+#include <set>
+#include <stdexcept>
+
+#include "regions/volume.hpp"
+
+namespace pushgrasp::planner {
+
+ActionEnvironment::ActionEnvironment(robot::Arm arm, mechanics::HandGeometry hand, double payload,
+                                     std::vector<regions::SupportSurface> supports, std::vector<StaticBody> statics,
+                                     std::vector<ObjectState> objects, ActionOptions options)
+    : arm_(std::move(arm)),
+      hand_(std::move(hand)),
+      payload_(payload),
+      supports_(std::move(supports)),
+      statics_(std::move(statics)),
+      objects_(std::move(objects)),
+      options_(std::move(options)) {
+  if (supports_.empty()) throw std::invalid_argument("ActionEnvironment: no support surface");
+  std::set<std::string> names;
+  for (const ObjectState& object : objects_) {
+    if (object.support < 0 || object.support >= static_cast<int>(supports_.size()))
+      throw std::invalid_argument("ActionEnvironment: object '" + object.name + "' rests on support " +
+                                  std::to_string(object.support) + ", but there are " +
+                                  std::to_string(supports_.size()));
+    if (!names.insert(object.name).second)
+      throw std::invalid_argument("ActionEnvironment: two objects are named '" + object.name + "'");
+  }
+  const robot::KinematicChain& chain = arm_.chain();
+  home_ = Eigen::VectorXd(chain.Dof());
+  for (int i = 0; i < chain.Dof(); ++i) {
+    const double lo = chain.Lower()[i], hi = chain.Upper()[i];
+    home_[i] = std::isfinite(lo) && std::isfinite(hi) ? (lo + hi) / 2 : 0.0;
+  }
+}
+
+const ObjectState& ActionEnvironment::Object(const std::string& name) const {
+  for (const ObjectState& object : objects_)
+    if (object.name == name) return object;
+  throw std::invalid_argument("ActionEnvironment: no object named '" + name + "'");
+}
+
+const regions::PushGraspCapture& ActionEnvironment::PushGraspCaptureOf(const ObjectState& object,
+                                                                       double aperture) const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  auto& slot = push_grasp_[{object.name, aperture}];
+  if (!slot) slot = std::make_unique<regions::PushGraspCapture>(object.shape, hand_, aperture, object.ranges);
+  return *slot;
+}
+
+const regions::SweepCapture& ActionEnvironment::SweepCaptureOf(const ObjectState& object) const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  auto& slot = sweep_[object.name];
+  if (!slot)
+    slot = std::make_unique<regions::SweepCapture>(object.shape, hand_, hand_.apertures.back(), object.ranges);
+  return *slot;
+}
+
+const regions::WorkspaceVolume& ActionEnvironment::UncertaintyVolumeOf(const ObjectState& object) const {
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    auto found = volumes_.find(object.name);
+    if (found != volumes_.end()) return *found->second;
+  }
+  auto volume = std::make_unique<regions::WorkspaceVolume>(
+      ObjectVolumeOuter(object, object.uncertainty, supports_.at(object.support).z));
+  const std::lock_guard<std::mutex> lock(mutex_);
+  auto& slot = volumes_[object.name];
+  if (!slot) slot = std::move(volume);
+  return *slot;
+}
+
+Eigen::Isometry3d ToolPoseOfHand(const geometry::Pose2<frames::World, frames::Hand>& X_WH, double z, HandRoll roll) {
+  const double c = std::cos(X_WH.theta), s = std::sin(X_WH.theta);
+  const double sign = roll == HandRoll::kToolXUp ? 1.0 : -1.0;
+  Eigen::Matrix3d rotation;
+  rotation.col(0) = sign * Eigen::Vector3d::UnitZ();      // tool x: up (or down)
+  rotation.col(1) = sign * Eigen::Vector3d(c, s, 0);      // tool y: the hand's lateral x (or -x)
+  rotation.col(2) = Eigen::Vector3d(-s, c, 0);     // tool z: the push direction, the hand's +y
+  Eigen::Isometry3d X_WT = Eigen::Isometry3d::Identity();
+  X_WT.linear() = rotation;
+  X_WT.translation() = Eigen::Vector3d(X_WH.x, X_WH.y, z);
+  return X_WT;
+}
+
+geometry::Pose2<frames::World, frames::Hand> HandFrame(const geometry::Vec2& origin, double direction) {
+  // The hand's +y is R(theta) (0, 1) = (-sin theta, cos theta); pointing it at `direction` means
+  // theta = direction - pi/2.
+  return {origin.x(), origin.y(), geometry::WrapAngle(direction - M_PI / 2)};
+}
+
+regions::WorkspaceVolume ObjectVolumeOuter(const ObjectState& object, const regions::OuterRegion<frames::World>& poses,
+                                           double support_z) {
+  if (poses.IsEmpty()) return {};
+  return regions::VolumeOuter(object.shape, poses, support_z);
+}
+
+bool CertainlyInGoal(const ObjectState& object, const regions::OuterRegion<frames::World>& nu_last, double support_z,
+                     const GoalSpec& goal) {
+  if (nu_last.IsEmpty()) return true;
+  const geometry::PolygonSet volume = regions::FootprintVolumeOuter(object.shape, nu_last);
+  const geometry::PolygonSet ngr = goal.ngr.AreaOverlapping(support_z, support_z + object.shape.height());
+  if (!ngr.IsEmpty() && ngr.Intersects(volume)) return false;
+  for (const regions::SupportSurface& support : goal.supports)
+    if (support.z == support_z && support.area.Contains(volume)) return true;
+  return false;
+}
+
+}  // namespace pushgrasp::planner

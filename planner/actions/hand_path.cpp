@@ -1,0 +1,101 @@
+#include "planner/actions/hand_path.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <random>
+
+namespace pushgrasp::planner {
+
+namespace {
+
+/// A configuration drawn uniformly within the chain's limits ([-pi, pi] for unbounded joints).
+Eigen::VectorXd RandomConfiguration(const robot::KinematicChain& chain, std::uint64_t seed) {
+  std::mt19937_64 generator(seed);
+  Eigen::VectorXd q(chain.Dof());
+  for (int i = 0; i < chain.Dof(); ++i) {
+    const double lo = std::isfinite(chain.Lower()[i]) ? chain.Lower()[i] : -M_PI;
+    const double hi = std::isfinite(chain.Upper()[i]) ? chain.Upper()[i] : M_PI;
+    q[i] = std::uniform_real_distribution<double>(lo, hi)(generator);
+  }
+  return q;
+}
+
+/// The path from one IK solution of the start pose.
+HandPath PathFrom(const ActionEnvironment& env, const Eigen::Isometry3d& X_WT_start,
+                  const std::vector<HandSegment>& segments, const Eigen::VectorXd& seed, std::uint64_t ik_seed) {
+  const robot::Arm& arm = env.arm();
+  const Eigen::Isometry3d X_BW = arm.base().inverse();
+  HandPath path;
+  robot::IkOptions ik_options = env.options().ik;
+  ik_options.seed = ik_seed;
+  const robot::IkResult ik = robot::SolveIk(arm.chain(), X_BW * X_WT_start, seed, ik_options);
+  if (!ik.Succeeded()) {
+    path.Fail(HandPathStatus::kNoIk, "no IK for the start pose: " + ik.reason);
+    return path;
+  }
+  path.waypoints.push_back(ik.q);
+  for (const HandSegment& segment : segments) {
+    if (segment.distance <= 0) continue;
+    const Eigen::Vector3d direction_in_base = X_BW.linear() * segment.direction.normalized();
+    const robot::CartesianPath line = robot::StraightLinePath(arm.chain(), path.waypoints.back(), direction_in_base,
+                                                             segment.distance, env.options().path);
+    if (!line.Succeeded()) {
+      path.Fail(HandPathStatus::kNoIk, "the " + segment.stage + " (" + std::to_string(segment.distance) +
+                                           " m): " + robot::ToString(line.status) + ": " + line.reason);
+      return path;
+    }
+    TrajectoryStage stage{segment.stage, static_cast<int>(path.waypoints.size()) - 1, 0};
+    path.waypoints.insert(path.waypoints.end(), line.waypoints.begin() + 1, line.waypoints.end());
+    stage.last = static_cast<int>(path.waypoints.size()) - 1;
+    path.stages.push_back(stage);
+  }
+  return path;
+}
+
+}  // namespace
+
+HandPath PlanHandPath(const ActionEnvironment& env, const Eigen::Isometry3d& X_WT_start,
+                      const std::vector<HandSegment>& segments, const Eigen::VectorXd& seed,
+                      const PathAcceptance& accept, int attempts) {
+  HandPath best;
+  best.Fail(HandPathStatus::kNoIk, "no IK attempt");
+  bool reached = false;
+  for (int attempt = 0; attempt < std::max(1, attempts); ++attempt) {
+    // Later attempts start from a random configuration, so they find other solutions.
+    const Eigen::VectorXd start =
+        attempt == 0 ? seed : RandomConfiguration(env.arm().chain(), env.options().ik.seed + attempt);
+    HandPath path = PathFrom(env, X_WT_start, segments, start, env.options().ik.seed + attempt);
+    if (!path.Succeeded()) {
+      if (!reached) best = std::move(path);
+      continue;
+    }
+    reached = true;
+    path.accepted = !accept || accept(path.waypoints);
+    best = std::move(path);
+    if (best.accepted) break;
+  }
+  return best;
+}
+
+std::vector<TimedConfiguration> Timed(const ActionEnvironment& env, const std::vector<Eigen::VectorXd>& waypoints,
+                                      double start_time) {
+  std::vector<TimedConfiguration> timed;
+  const Eigen::VectorXd& velocity = env.arm().chain().MaxVelocity();
+  const double fraction = env.options().speed_fraction;
+  double time = start_time;
+  for (std::size_t k = 0; k < waypoints.size(); ++k) {
+    if (k > 0) {
+      double step = 0;
+      for (int i = 0; i < velocity.size(); ++i) {
+        const double v = velocity[i] > 0 ? velocity[i] : 1.0;
+        step = std::max(step, std::abs(waypoints[k][i] - waypoints[k - 1][i]) / (fraction * v));
+      }
+      time += step;
+    }
+    timed.push_back({time, waypoints[k]});
+  }
+  return timed;
+}
+
+}  // namespace pushgrasp::planner

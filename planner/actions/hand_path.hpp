@@ -1,0 +1,51 @@
+#pragma once
+/// The arm along a hand path made of straight Cartesian segments (approach, push, lift, retreat):
+/// IK for the first tool pose, then each segment by robot::StraightLinePath, and tau's times from
+/// the joints' velocity limits. Shared by the pushing actions.
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "geometry/errors/outcome.hpp"
+#include "planner/actions/action.hpp"
+#include "planner/actions/environment.hpp"
+
+namespace pushgrasp::planner {
+
+/// One straight segment of the tool's origin, in the world.
+struct HandSegment {
+  std::string stage;          ///< its name in the trajectory ("approach", "push", "lift", ...)
+  Eigen::Vector3d direction;  ///< world frame (normalised by the path)
+  double distance = 0;        ///< m; segments of length 0 are skipped
+};
+
+enum class HandPathStatus { kSucceeded, kNoIk };
+
+struct HandPath : Outcome<HandPathStatus> {
+  std::vector<Eigen::VectorXd> waypoints;  ///< chain configurations, the first at the start pose
+  std::vector<TrajectoryStage> stages;     ///< indices into waypoints
+  bool accepted = true;                    ///< the acceptance test passed (true without one)
+};
+
+/// Whether a path's waypoints are acceptable (e.g. clear of the static scene).
+using PathAcceptance = std::function<bool(const std::vector<Eigen::VectorXd>&)>;
+
+/// The arm's waypoints for the tool starting at X_WT_start (world) and following `segments`.
+/// IK of the start pose is seeded with `seed` (then env.options().ik's restarts). An arm reaches
+/// most poses in several ways (elbow up or down, wrist flipped), and only some clear the table:
+/// when `accept` is given, up to `attempts` IK solutions (from differently seeded restarts) are
+/// tried until one gives an acceptable path; the last one tried is returned otherwise, with
+/// `accepted` false.
+HandPath PlanHandPath(const ActionEnvironment& env, const Eigen::Isometry3d& X_WT_start,
+                      const std::vector<HandSegment>& segments, const Eigen::VectorXd& seed,
+                      const PathAcceptance& accept = {}, int attempts = 1);
+
+/// tau with times: consecutive waypoints are max_i |dq_i| / (speed_fraction v_i) apart (joints
+/// without a velocity limit count as 1 rad/s), starting at `start_time`.
+std::vector<TimedConfiguration> Timed(const ActionEnvironment& env, const std::vector<Eigen::VectorXd>& waypoints,
+                                      double start_time = 0);
+
+}  // namespace pushgrasp::planner

@@ -1,0 +1,334 @@
+#include "planner/actions/push_grasp.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <stdexcept>
+#include <cstdlib>
+#include <cstdio>
+
+#include "planner/actions/action_world.hpp"
+#include "planner/actions/hand_path.hpp"
+#include "regions/volume.hpp"
+
+namespace pushgrasp::planner {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using geometry::PolygonSet;
+using geometry::Vec2;
+using HandPose = geometry::Pose2<frames::World, frames::Hand>;
+
+double MsSince(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+/// Progress of a failed candidate: a later failure is more informative (ActionStatus order).
+int Progress(ActionStatus status) {
+  switch (status) {
+    case ActionStatus::kNoAperture: return 0;
+    case ActionStatus::kNotCapturable: return 1;
+    case ActionStatus::kNotInGoal: return 2;
+    case ActionStatus::kNoIk: return 3;
+    case ActionStatus::kCollidesWithAvoid: return 4;
+    default: return 5;
+  }
+}
+
+/// The convex pieces of the profile (one per rounded segment), hand frame, outer.
+std::vector<PolygonSet> ProfilePiecesOuter(const mechanics::HandGeometry& hand, double aperture) {
+  std::vector<PolygonSet> pieces;
+  for (const mechanics::RoundedSegment& part : hand.PushGraspProfile(aperture).parts) {
+    // A part of radius 0 (the palm line) is bounded by a thin capsule around it.
+    const double radius = std::max(part.radius, 1e-4);
+    const PolygonSet a = PolygonSet::Disk(part.a, radius, mechanics::kCircleSides, geometry::Bound::kOuter);
+    const PolygonSet b = PolygonSet::Disk(part.b, radius, mechanics::kCircleSides, geometry::Bound::kOuter);
+    pieces.push_back(a.Union(b).ConvexHull());
+  }
+  return pieces;
+}
+
+/// The rotation of a direction for the ordering heuristic: how many other objects' bounding
+/// discs (estimate, bounding radius + 3 sigma-ish: the radius of U's projection) the hand's
+/// swept rectangle meets.
+struct Disc {
+  Vec2 centre;
+  double radius;
+};
+
+int DiscsMet(const std::vector<Disc>& discs, const Vec2& origin, double direction, double half_width, double y0,
+             double y1) {
+  const Vec2 v(std::cos(direction), std::sin(direction));
+  const Vec2 x(v.y(), -v.x());  // the hand's lateral axis
+  int met = 0;
+  for (const Disc& disc : discs) {
+    const Vec2 p = disc.centre - origin;
+    const double px = p.dot(x), py = p.dot(v);
+    const double dx = std::max(0.0, std::abs(px) - half_width);
+    const double dy = std::max({0.0, y0 - py, py - y1});
+    if (dx * dx + dy * dy < disc.radius * disc.radius) ++met;
+  }
+  return met;
+}
+
+/// Lateral offsets 0, +s, -s, 2s, -2s, ... within [-limit, limit].
+std::vector<double> LateralOffsets(double limit, double step) {
+  std::vector<double> offsets{0.0};
+  for (int k = 1; k * step <= limit + 1e-12; ++k) {
+    offsets.push_back(k * step);
+    offsets.push_back(-k * step);
+  }
+  return offsets;
+}
+
+/// The lowest extent of `points` along `direction` relative to `origin`.
+double LowestAlong(const std::vector<Vec2>& points, const Vec2& origin, double direction) {
+  const Vec2 v(std::cos(direction), std::sin(direction));
+  double lowest = std::numeric_limits<double>::infinity();
+  for (const Vec2& p : points) lowest = std::min(lowest, (p - origin).dot(v));
+  return lowest;
+}
+
+std::vector<Vec2> Vertices(const PolygonSet& set) {
+  std::vector<Vec2> points;
+  for (const geometry::PolygonWithHoles2d& polygon : set.ToDoubles())
+    points.insert(points.end(), polygon.outer.begin(), polygon.outer.end());
+  return points;
+}
+
+std::string Metres(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3f m", value);
+  return text;
+}
+
+}  // namespace
+
+PolygonSet PushGraspProfileOuter(const mechanics::HandGeometry& hand, double aperture) {
+  return PolygonSet::UnionOf(ProfilePiecesOuter(hand, aperture));
+}
+
+regions::WorkspaceVolume SweptProfileOuter(const PolygonSet& profile_in_hand, const HandPose& X_WH, double from,
+                                           double to, double z0, double z1) {
+  // Each convex piece swept along +y is the hull of its two ends.
+  std::vector<PolygonSet> swept;
+  const geometry::RigidTransform2 X = X_WH.ToExact();
+  for (const geometry::PolygonWithHoles2d& piece : profile_in_hand.ToDoubles()) {
+    const PolygonSet polygon = PolygonSet::FromRing(piece.outer).ConvexHull();
+    swept.push_back(polygon.Translated({0, from}).Union(polygon.Translated({0, to})).ConvexHull().Transformed(X));
+  }
+  return regions::WorkspaceVolume::Prism(PolygonSet::UnionOf(swept), z0, z1);
+}
+
+ActionResult PushGrasp(const ActionEnvironment& env, const std::string& object_name, const GoalSpec& goal,
+                       const regions::WorkspaceVolume& avoid) {
+  const ObjectState& object = env.Object(object_name);
+  const mechanics::HandGeometry& hand = env.hand();
+  const ActionOptions& options = env.options();
+  ActionResult result;
+  const Clock::time_point ordering_start = Clock::now();
+
+  // Apertures the object passes, largest first.
+  std::vector<double> apertures;
+  for (auto a = hand.apertures.rbegin(); a != hand.apertures.rend(); ++a) {
+    try {
+      env.PushGraspCaptureOf(object, *a);
+      apertures.push_back(*a);
+    } catch (const std::invalid_argument&) {
+    }
+  }
+  if (apertures.empty()) {
+    result.Fail(ActionStatus::kNoAperture, object.shape.Describe() + " fits none of the apertures of hand '" +
+                                               hand.name + "'");
+    return result;
+  }
+
+  // Directions ordered by the objects the hand's swept profile meets (fewest first, then angle).
+  const double support_z = env.supports().at(object.support).z;
+  const PolygonSet volume_of_u = regions::FootprintVolumeOuter(object.shape, object.uncertainty);
+  const std::vector<Vec2> u_points = Vertices(volume_of_u);
+  std::vector<Disc> discs;
+  for (const ObjectState& other : env.objects()) {
+    if (other.name == object.name) continue;
+    const geometry::Box2d box = env.UncertaintyVolumeOf(other).Footprint().Bounds();
+    const Vec2 centre = (box.min + box.max) / 2;
+    discs.push_back({centre, (box.max - box.min).norm() / 2});
+  }
+  struct Direction {
+    double angle;
+    int met;
+    double back_off;
+  };
+  std::vector<Direction> directions;
+  const double half_width = hand.palm_width / 2 + hand.finger_radius;
+  for (int k = 0; k < options.directions; ++k) {
+    const double angle = geometry::WrapAngle(2 * M_PI * k / options.directions);
+    const double lowest = LowestAlong(u_points, object.estimate, angle);
+    const double back_off = std::max(0.0, hand.finger_length + options.back_off_margin - lowest);
+    const int met = DiscsMet(discs, object.estimate, angle, half_width, -back_off - options.approach_distance -
+                                                                            hand.wrist_length,
+                             hand.finger_length);
+    directions.push_back({angle, met, back_off});
+  }
+  std::stable_sort(directions.begin(), directions.end(),
+                   [](const Direction& a, const Direction& b) { return a.met < b.met; });
+  result.times.ordering_ms += MsSince(ordering_start);
+
+  const ActionWorld world(env, object.name, avoid);
+  const double pushing_z = env.PushingHeight(object.support);
+  const double band_z0 = pushing_z - hand.finger_radius;
+  const double band_z1 = pushing_z + hand.finger_radius + options.lift_height;
+
+  ActionStatus furthest = ActionStatus::kNotCapturable;
+  std::string furthest_reason = "U is not inside C(a, d) for any direction, aperture and lateral offset within " +
+                                Metres(options.max_push_distance);
+  std::size_t best_penetrated = std::numeric_limits<std::size_t>::max();
+  const auto failed = [&](ActionStatus status, std::string why) {
+    if (Progress(status) > Progress(furthest)) {
+      furthest = status;
+      furthest_reason = std::move(why);
+    }
+  };
+
+  for (const Direction& direction : directions) {
+    const HandPose X_WH0 = HandFrame(object.estimate, direction.angle);
+    // U in the frame of the hand at offset 0, backed off: positions map exactly.
+    const HandPose X_WHb = X_WH0 * geometry::Pose2<frames::Hand, frames::Hand>{0, -direction.back_off, 0};
+    const regions::OuterRegion<frames::Hand> u_in_hand_b = object.uncertainty.ChangedFrame(X_WHb.Inverse());
+    bool direction_unreachable = false;
+    for (double aperture : apertures) {
+      if (direction_unreachable) break;
+      const regions::PushGraspCapture& capture = env.PushGraspCaptureOf(object, aperture);
+      const PolygonSet profile = PushGraspProfileOuter(hand, aperture);
+      for (double offset : LateralOffsets(aperture, options.lateral_step)) {
+        ++result.times.candidates;
+        const std::string where = "direction " + std::to_string(static_cast<int>(std::lround(
+                                      direction.angle * 180 / M_PI))) +
+                                  " deg, aperture " + Metres(aperture) + ", offset " + Metres(offset);
+        // The hand at lateral offset `offset`: U moves by -offset along the hand's x.
+        Clock::time_point start = Clock::now();
+        const HandPose X_WH = X_WHb * geometry::Pose2<frames::Hand, frames::Hand>{offset, 0, 0};
+        const regions::OuterRegion<frames::Hand> u_in_hand = u_in_hand_b.Translated({-offset, 0});
+        const regions::MinimumPushDistance minimum = capture.MinimumDistance(u_in_hand, options.max_push_distance);
+        if (std::getenv("PG_DEBUG"))
+          std::fprintf(stderr, "%s: minimum %s %.3f ms\n", where.c_str(), minimum.reason.c_str(), MsSince(start));
+        if (!minimum.Succeeded()) {
+          result.times.capture_ms += MsSince(start);
+          continue;
+        }
+        const double d = minimum.distance;
+        result.times.capture_ms += MsSince(start);
+
+        // The arm: approach, push, lift, in either roll; its meshes along tau, then the hand's
+        // pushing profile over approach and push (2.5D).
+        const HandPose X_WH_approach = X_WH * geometry::Pose2<frames::Hand, frames::Hand>{0, -options.approach_distance, 0};
+        const Eigen::Vector3d v(std::cos(direction.angle), std::sin(direction.angle), 0);
+        HandPath path;
+        Contacts contacts;
+        bool reached = false;
+        const PathAcceptance clear_of_statics = [&](const std::vector<Eigen::VectorXd>& waypoints) {
+          const Clock::time_point check = Clock::now();
+          contacts = world.ArmAlong(waypoints);
+          result.times.collision_ms += MsSince(check);
+          return !contacts.static_hit;
+        };
+        for (HandRoll roll : {HandRoll::kToolXUp, HandRoll::kToolXDown}) {
+          start = Clock::now();
+          path = PlanHandPath(env, ToolPoseOfHand(X_WH_approach, pushing_z, roll),
+                              {{"approach", v, options.approach_distance},
+                               {"push", v, d},
+                               {"lift", Eigen::Vector3d::UnitZ(), options.lift_height}},
+                              env.HomeConfiguration(), clear_of_statics, options.ik_attempts);
+          result.times.ik_ms += MsSince(start);
+          reached = reached || path.Succeeded();
+          if (path.Succeeded() && path.accepted) break;
+        }
+        if (!reached) {
+          failed(ActionStatus::kNoIk, where + ": " + path.reason);
+          // Nearby offsets and apertures need nearly the same arm poses.
+          direction_unreachable = true;
+          break;
+        }
+        if (contacts.static_hit) {
+          failed(ActionStatus::kCollidesWithAvoid, where + ": the arm meets the static scene");
+          continue;
+        }
+        if (std::getenv("PG_DEBUG")) {
+          std::fprintf(stderr, "%s: arm penetrates", where.c_str());
+          for (const auto& n : contacts.penetrated) std::fprintf(stderr, " %s", n.c_str());
+          std::fprintf(stderr, "%s\n", contacts.avoid_hit ? " (avoid)" : "");
+        }
+        start = Clock::now();
+        contacts.Merge(world.VolumeMeets(SweptProfileOuter(profile, X_WH, -options.approach_distance, d, band_z0,
+                                                           band_z1)),
+                       env.objects());
+        result.times.collision_ms += MsSince(start);
+        if (!contacts.Free()) {
+          // Record it as a candidate; nu would only add to its penetrated objects.
+          failed(ActionStatus::kCollidesWithAvoid, where + ": the arm or the hand meets avoidVol");
+          if (contacts.penetrated.size() < best_penetrated) {
+            best_penetrated = contacts.penetrated.size();
+            Action candidate;
+            candidate.kind = ActionKind::kPushGrasp;
+            candidate.object = object.name;
+            candidate.trajectory = Timed(env, path.waypoints);
+            candidate.stages = path.stages;
+            candidate.nu = {{0.0, object.uncertainty}};
+            candidate.push = PushChoice{direction.angle, aperture, offset, direction.back_off, d, X_WH};
+            candidate.penetrated = contacts.penetrated;
+            result.best_candidate = std::move(candidate);
+          }
+          continue;
+        }
+
+        // nu along the push, its last region inside G, and Volume(o, nu) against avoidVol.
+        start = Clock::now();
+        const int steps = std::max(1, static_cast<int>(std::ceil(d / options.nu_step)));
+        std::vector<regions::PosesAfterTravel<frames::World>> nu{{0.0, object.uncertainty}};
+        for (const auto& during : capture.UncertaintyDuringPush(d, steps)) {
+          if (during.travel == 0) continue;
+          const HandPose X_WHs = X_WH * geometry::Pose2<frames::Hand, frames::Hand>{0, during.travel, 0};
+          nu.push_back({during.travel, during.region.ChangedFrame(X_WHs)});
+        }
+        const bool in_goal = CertainlyInGoal(object, nu.back().region, support_z, goal);
+        result.times.capture_ms += MsSince(start);
+        if (!in_goal) {
+          failed(ActionStatus::kNotInGoal, where + ": nu's last region is not certainly inside G");
+          continue;
+        }
+        start = Clock::now();
+        for (const auto& sample : nu) {
+          contacts.Merge(world.VolumeMeets(ObjectVolumeOuter(object, sample.region, support_z)), env.objects());
+          if (contacts.avoid_hit) break;
+        }
+        result.times.collision_ms += MsSince(start);
+
+        Action action;
+        action.kind = ActionKind::kPushGrasp;
+        action.object = object.name;
+        action.trajectory = Timed(env, path.waypoints);
+        action.stages = path.stages;
+        action.nu = std::move(nu);
+        action.push = PushChoice{direction.angle, aperture, offset, direction.back_off, d, X_WH};
+        action.penetrated = contacts.penetrated;
+        if (contacts.Free()) {
+          result.action = std::move(action);
+          return result;
+        }
+        const std::string hit = contacts.static_hit ? "the static scene" : "avoidVol";
+        failed(ActionStatus::kCollidesWithAvoid, where + ": the arm, the hand or the object meets " + hit);
+        if (action.penetrated.size() < best_penetrated) {
+          best_penetrated = action.penetrated.size();
+          result.best_candidate = std::move(action);
+        }
+      }
+    }
+  }
+  result.Fail(furthest, furthest_reason);
+  return result;
+}
+
+}  // namespace pushgrasp::planner

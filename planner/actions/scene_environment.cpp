@@ -1,0 +1,42 @@
+#include "planner/actions/scene_environment.hpp"
+
+#include <stdexcept>
+
+#include "planner/collision_scene.hpp"
+
+namespace pushgrasp::planner {
+
+ActionEnvironment MakeActionEnvironment(const Scene& scene, const LoadedRobot& robot, ActionOptions options) {
+  if (!scene.robot) throw std::invalid_argument("scene '" + scene.name + "' has no robot section");
+  robot::Arm arm(robot.model, robot.chain, scene.robot->base);
+  std::vector<regions::SupportSurface> supports{scene.support.Surface()};
+  std::vector<StaticBody> statics;
+  const double top = scene.support.height;
+  statics.push_back({scene.support.name, geometry::PrismMesh(geometry::Prism(scene.support.area.ToDoubles(),
+                                                                             top - kSupportThickness, top))});
+  std::vector<ObjectState> objects;
+  for (const SceneObject& scene_object : scene.objects) {
+    ObjectState object;
+    object.name = scene_object.name;
+    object.shape = scene_object.shape;
+    object.ranges = mechanics::PushParameterRanges::Defaults(scene_object.shape);
+    object.uncertainty =
+        regions::UncertaintyRegionOuter(scene_object.shape, scene_object.estimate, scene.options.Uncertainty());
+    object.estimate = {scene_object.estimate.x, scene_object.estimate.y};
+    object.support = 0;
+    objects.push_back(std::move(object));
+  }
+  return ActionEnvironment(std::move(arm), robot.hand, 3.0, std::move(supports), std::move(statics),
+                           std::move(objects), std::move(options));
+}
+
+GoalSpec StableGoal(const ActionEnvironment& env) { return GoalSpec{env.supports(), {}}; }
+
+regions::WorkspaceVolume AllOtherObjects(const ActionEnvironment& env, const std::string& object) {
+  std::vector<regions::WorkspaceVolume> volumes;
+  for (const ObjectState& other : env.objects())
+    if (other.name != object) volumes.push_back(env.UncertaintyVolumeOf(other));
+  return regions::WorkspaceVolume::UnionOf(volumes);
+}
+
+}  // namespace pushgrasp::planner
