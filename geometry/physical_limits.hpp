@@ -89,4 +89,19 @@ inline constexpr double kMaxCaptureTolerance = 1e-2;
 /// with the box (README, "Limits": 37 s of CPU time at 0.2 m, over 7 minutes at 1 m).
 inline constexpr double kMaxSweptBoxSize = 0.2;
 
+// Scenes: masses, support surfaces and static obstacles (planner/io/scene_file.hpp). ---------
+
+/// Masses of objects (kg): (0, this]. Far above what any arm lifts; a typo beyond it.
+inline constexpr double kMaxObjectMass = 100.0;
+
+/// Sizes of static obstacles (m): box sides in [kMinObstacleSize, kMaxObstacleSize] (a shelf's
+/// walls and boards, a cabinet).
+inline constexpr double kMinObstacleSize = 1e-3;
+inline constexpr double kMaxObstacleSize = 10.0;
+
+/// Support surfaces and static obstacles in one scene: each support is a region operation per
+/// object placed on it, each obstacle one collision check against every object.
+inline constexpr int kMaxSceneSupports = 8;
+inline constexpr int kMaxSceneObstacles = 32;
+
 }  // namespace pushgrasp::limits

@@ -2,6 +2,7 @@
 # reports; later the action library, Reconfigure, validation and plan reports.
 add_library(pushgrasp_planner
   scene.cpp
+  object_properties.cpp
   collision_scene.cpp
   region_report.cpp
 )

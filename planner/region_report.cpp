@@ -57,8 +57,9 @@ RegionReport ComputeRegionReport(const Scene& scene) {
   report.timings.volume_ms = ElapsedMs(start);
   // VolumeOuter is this footprint extruded over the object's height; reuse it rather than sweep
   // again.
-  report.workspace_volume = regions::WorkspaceVolume::Prism(report.volume, scene.support.height,
-                                                            scene.support.height + goal.shape.height());
+  const SceneSupport& support = scene.SupportOf(goal);
+  report.workspace_volume =
+      regions::WorkspaceVolume::Prism(report.volume, support.height, support.height + goal.shape.height());
 
   start = Clock::now();
   std::vector<regions::WorkspaceVolume> volumes;
@@ -66,14 +67,14 @@ RegionReport ComputeRegionReport(const Scene& scene) {
     if (object.name == goal.name) continue;
     const regions::OuterRegion<geometry::frames::World> u =
         regions::UncertaintyRegionOuter(object.shape, object.estimate, uncertainty_options);
-    volumes.push_back(regions::VolumeOuter(object.shape, u, scene.support.height));
+    volumes.push_back(regions::VolumeOuter(object.shape, u, scene.SupportOf(object).height));
   }
   report.ngr = regions::WorkspaceVolume::UnionOf(volumes);
   report.timings.ngr_ms = ElapsedMs(start);
 
   start = Clock::now();
   report.goal_region =
-      regions::GoalRegionInner(goal.shape, scene.support.Surface(), report.ngr, scene.options.Goal());
+      regions::GoalRegionInner(goal.shape, support.Surface(), report.ngr, scene.options.Goal());
   report.timings.goal_region_ms = ElapsedMs(start);
 
   start = Clock::now();
@@ -110,7 +111,8 @@ void DrawRegionReport(const Scene& scene, const RegionReport& report, geometry::
     }
   };
 
-  layer(scene.support.area, Style("#ececec", 1.0, "#a0a0a0", 1.5), "support '" + scene.support.name + "'");
+  const SceneSupport& support = scene.SupportOf(goal);
+  layer(support.area, Style("#ececec", 1.0, "#a0a0a0", 1.5), "support '" + support.name + "'");
   layer(report.goal_slice_at_estimate ? report.goal_slice_at_estimate->xy : PolygonSet(),
         Style("#2ca02c", 0.35, "#1b7a1b", 1.0), "G at theta = " + theta + " (inner)");
   layer(report.ngr.Footprint(), Style("#8e44ad", 0.35, "#6c3483", 1.0),

@@ -29,11 +29,11 @@ struct RegionReport {
   regions::OuterRegion<geometry::frames::World> uncertainty;
   /// Volume(o, U) = FootprintVolumeOuter(o, U) (outer): the area o's footprint may cover.
   geometry::PolygonSet volume;
-  /// Volume(o, U) extruded from the support height to o's top (outer).
+  /// Volume(o, U) extruded from the height of o's support to o's top (outer).
   regions::WorkspaceVolume workspace_volume;
-  /// NGR = union over the other objects i of VolumeOuter(i, U(i), support height) (outer).
+  /// NGR = union over the other objects i of VolumeOuter(i, U(i), height of i's support) (outer).
   regions::WorkspaceVolume ngr;
-  /// G = GoalRegionInner(o, support, NGR) (inner): poses of o on the support clear of the NGR.
+  /// G = GoalRegionInner(o, o's support, NGR) (inner): poses of o on its support clear of the NGR.
   regions::InnerRegion<geometry::frames::World> goal_region;
 
   double uncertainty_measure = 0;  ///< of U, m^2 rad
@@ -57,7 +57,7 @@ struct RegionReport {
 /// values it rejects). Cost: dominated by G, one erosion and one Minkowski sum per slice.
 RegionReport ComputeRegionReport(const Scene& scene);
 
-/// Draws the report top-down, like the paper's figures, bottom layer first: the support polygon,
+/// Draws the report top-down, like the paper's figures, bottom layer first: the goal's support polygon,
 /// G's slice at the estimated theta, the NGR, the other objects' footprints at their estimates
 /// (with names), Volume(o, U), U's projection and o's footprint at its estimate; a legend naming
 /// each layer and its bound, and a title with the scene name. Adds to `svg`; sets its title.

@@ -1,6 +1,7 @@
 #include "planner/scene.hpp"
 
 #include <stdexcept>
+#include <string>
 
 #include "geometry/rigid_transform.hpp"
 
@@ -26,6 +27,27 @@ const SceneObject& Scene::GoalObject() const {
     if (object.name == goal_object) return object;
   }
   throw std::logic_error("Scene::GoalObject: scene '" + name + "' has no object named '" + goal_object + "'");
+}
+
+const SceneSupport& Scene::SupportOf(const SceneObject& object) const {
+  if (object.support >= supports.size()) {
+    throw std::logic_error("Scene::SupportOf: object '" + object.name + "' rests on support " +
+                           std::to_string(object.support) + " but scene '" + name + "' has " +
+                           std::to_string(supports.size()));
+  }
+  return supports[object.support];
+}
+
+mechanics::PushParameterRanges PushRanges(const SceneObject& object) {
+  mechanics::PushParameterRanges ranges = mechanics::PushParameterRanges::Defaults(object.shape);
+  ranges.mu_lo = object.mu.lo;
+  ranges.mu_hi = object.mu.hi;
+  if (object.c) {
+    ranges.c_lo = object.c->lo;
+    ranges.c_hi = object.c->hi;
+  }
+  ranges.Validate(object.shape);
+  return ranges;
 }
 
 PolygonSet FootprintAtEstimateOuter(const SceneObject& object) {

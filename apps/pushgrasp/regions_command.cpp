@@ -20,6 +20,7 @@ using planner::RegionReport;
 using planner::Scene;
 
 Json ReportJson(const Scene& scene, const RegionReport& report) {
+  const planner::SceneSupport& support = scene.SupportOf(scene.GoalObject());
   Json objects = Json::array();
   for (const planner::SceneObject& object : scene.objects) {
     const regions::PoseGaussian& e = object.estimate;
@@ -38,7 +39,8 @@ Json ReportJson(const Scene& scene, const RegionReport& report) {
       {"scene", scene.name},
       {"file", scene.file},
       {"goal_object", report.goal_object},
-      {"support", {{"name", scene.support.name}, {"height", scene.support.height}, {"polygon", RingJson(scene.support.ring)}}},
+      {"support",  // the goal's
+       {{"name", support.name}, {"height", support.height}, {"polygon", RingJson(support.ring)}}},
       {"objects", std::move(objects)},
       {"options",
        {{"epsilon", scene.options.epsilon},
@@ -69,8 +71,11 @@ Json ReportJson(const Scene& scene, const RegionReport& report) {
 
 void PrintSummary(const Scene& scene, const RegionReport& report, std::ostream& out) {
   const planner::SceneObject& goal = scene.GoalObject();
+  const planner::SceneSupport& support = scene.SupportOf(goal);
   out << "scene '" << scene.name << "' (" << scene.file << "): " << scene.objects.size() << " objects on '"
-      << scene.support.name << "' at z = " << Fixed(scene.support.height, 3) << " m, goal '" << goal.name << "'\n";
+      << support.name << "' at z = " << Fixed(support.height, 3) << " m";
+  if (scene.supports.size() > 1) out << " (the goal's support, of " << scene.supports.size() << ")";
+  out << ", goal '" << goal.name << "'\n";
   for (const planner::SceneObject& object : scene.objects) {
     const regions::PoseGaussian& e = object.estimate;
     out << "  " << (object.name == goal.name ? "* " : "  ") << object.name << ": " << object.shape.Describe()

@@ -121,12 +121,17 @@ int RunRobot(const RobotArguments& args, std::ostream& out) {
     Json objects = Json::array();
     for (const int id : hit.objects) objects.push_back(world.object_names[static_cast<std::size_t>(id)]);
     penetrations = {{"support", hit.static_hit}, {"objects", objects}};
-    penetration_summary = hit.Free() ? "free" : std::string(hit.static_hit ? "the support " + scene->support.name : "");
+    // The world says whether some static body is hit, not which: name it when there is only one.
+    const bool one_static = scene->supports.size() == 1 && scene->obstacles.empty();
+    const std::string statics = one_static ? "the support " + scene->supports[0].name : "a support or obstacle";
+    penetration_summary = hit.Free() ? "free" : std::string(hit.static_hit ? statics : "");
     for (const int id : hit.objects) {
       if (!penetration_summary.empty()) penetration_summary += ", ";
       penetration_summary += world.object_names[static_cast<std::size_t>(id)];
     }
-    svg.AddPolygons(scene->support.area.ToDoubles(), Style("#f2efe6", 1.0, "#8c7b5a", 1.0));
+    for (const planner::SceneSupport& support : scene->supports) {
+      svg.AddPolygons(support.area.ToDoubles(), Style("#f2efe6", 1.0, "#8c7b5a", 1.0));
+    }
     for (const planner::SceneObject& object : scene->objects) {
       const bool hit_here = std::find(objects.begin(), objects.end(), object.name) != objects.end();
       svg.AddPolygons(planner::FootprintAtEstimateOuter(object).ToDoubles(),

@@ -13,6 +13,7 @@ objects:
       position: [0.0, 0.0, 0.75]
       yaw: 0.3
     sigma: [0.02, 0.02, 0.05]
+    mass: 0.25
   - name: juice_box
     type: box
     dimensions: [0.10, 0.06, 0.20]
@@ -20,6 +21,7 @@ objects:
       position: [0.20, 0.08]
       yaw: 0.4
     sigma: [0.01, 0.01, 0.05]
+    mass: 0.25
   - name: cereal_box                # too large for the hand to grasp
     type: box
     dimensions: [0.20, 0.15, 0.25]
@@ -27,18 +29,22 @@ objects:
       position: [-0.26, 0.16]
       orientation: [0.0, 0.0, -0.0998334166, 0.9950041653]   # yaw -0.2
     sigma: [0.01, 0.01, 0.05]
+    mass: 0.45
   - name: can_2
     type: cylinder
     dimensions: [0.12, 0.033]
     pose:
       position: [0.04, 0.23]
     sigma: [0.01, 0.01, 0.05]
+    mass: 0.35
+    mu: [0.1, 0.4]
   - name: mug
     type: cylinder
     dimensions: [0.10, 0.04]
     pose:
       position: [-0.06, -0.21]
     sigma: [0.01, 0.01, 0.05]
+    mass: 0.3
   - name: dumbbell                  # heavy: pushing it is not an option
     type: box
     dimensions: [0.25, 0.08, 0.08]
@@ -46,6 +52,8 @@ objects:
       position: [0.27, -0.19]
       yaw: -0.5
     sigma: [0.01, 0.01, 0.05]
+    mass: 4.0
+    movable: false                  # the planner never moves it
   - name: spice_jar
     type: box
     dimensions: [0.08, 0.08, 0.15]
@@ -53,9 +61,11 @@ objects:
       position: [-0.42, -0.22]
       yaw: 0.8
     sigma: [0.01, 0.01, 0.05]
+    mass: 0.2
 goal:
   object: tea_box
 options:
+  mu: [0.1, 0.6]                    # pusher-object friction of every object that gives none
   epsilon: 0.01
   uncertainty_slices: 16
   goal_slices: 36

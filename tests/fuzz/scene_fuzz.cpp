@@ -27,11 +27,22 @@ void CheckShape(const mechanics::ObjectShape& shape, const std::string& name) {
 
 void CheckScene(const planner::Scene& scene) {
   const double xy = limits::kMaxCoordinate;
-  for (const geometry::Vec2& p : scene.support.ring) {
-    Check(Within(p.x(), -xy, xy) && Within(p.y(), -xy, xy), "a support vertex out of range");
+  Check(!scene.supports.empty() && static_cast<int>(scene.supports.size()) <= limits::kMaxSceneSupports,
+        "no support, or too many");
+  for (const planner::SceneSupport& support : scene.supports) {
+    for (const geometry::Vec2& p : support.ring) {
+      Check(Within(p.x(), -xy, xy) && Within(p.y(), -xy, xy), "a support vertex out of range");
+    }
+    Check(static_cast<int>(support.ring.size()) <= limits::kMaxSupportVertices, "too many support vertices");
+    Check(Within(support.height, -xy, xy), "the support height out of range");
   }
-  Check(static_cast<int>(scene.support.ring.size()) <= limits::kMaxSupportVertices, "too many support vertices");
-  Check(Within(scene.support.height, -xy, xy), "the support height out of range");
+  Check(static_cast<int>(scene.obstacles.size()) <= limits::kMaxSceneObstacles, "too many obstacles");
+  for (const planner::SceneObstacle& obstacle : scene.obstacles) {
+    Check(obstacle.mesh.IsClosed() && !obstacle.mesh.triangles.empty(), obstacle.name + ": obstacle mesh not closed");
+    const Eigen::AlignedBox3d bounds = obstacle.mesh.Bounds();
+    Check(bounds.min().cwiseAbs().maxCoeff() <= xy && bounds.max().cwiseAbs().maxCoeff() <= xy,
+          obstacle.name + ": obstacle out of range");
+  }
   for (const planner::SceneObject& object : scene.objects) {
     CheckShape(object.shape, object.name);
     const regions::PoseGaussian& e = object.estimate;
@@ -40,6 +51,11 @@ void CheckScene(const planner::Scene& scene) {
     Check(Within(e.sigma_x, 0, limits::kMaxSigmaXy) && Within(e.sigma_y, 0, limits::kMaxSigmaXy) &&
               Within(e.sigma_theta, 0, limits::kMaxSigmaTheta),
           object.name + ": sigma out of range");
+    Check(object.support < scene.supports.size(), object.name + ": no support");
+    Check(Within(object.mass, 0, limits::kMaxObjectMass) && object.mass > 0, object.name + ": mass out of range");
+    // The ranges capture regions are built for: PushRanges validates them (throws if not).
+    const mechanics::PushParameterRanges ranges = planner::PushRanges(object);
+    Check(ranges.mu_hi <= limits::kMaxFriction, object.name + ": mu out of range");
     // The first region operation a plan does with every object.
     Check(!planner::FootprintAtEstimateOuter(object).IsEmpty(), object.name + ": empty footprint");
   }

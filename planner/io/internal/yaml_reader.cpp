@@ -157,6 +157,15 @@ std::optional<int> Reader::ReadInt(const Field& field, int lo, int hi) {
   return value;
 }
 
+std::optional<bool> Reader::ReadBool(const Field& field) {
+  if (field.value.IsScalar() && field.value.Tag() != "!") {
+    if (field.value.Scalar() == "true") return true;
+    if (field.value.Scalar() == "false") return false;
+  }
+  Error(field, "expected true or false, got " + Describe(field.value));
+  return std::nullopt;
+}
+
 std::optional<std::string> Reader::ReadName(const Field& field) {
   if (!field.value.IsScalar() || field.value.Scalar().empty()) {
     Error(field, "expected a non-empty name, got " + Describe(field.value));

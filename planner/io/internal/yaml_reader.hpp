@@ -48,6 +48,9 @@ inline constexpr Range kSigmaTheta{0, limits::kMaxSigmaTheta, "rad"};
 inline constexpr Range kPushDistance{limits::kMinPushDistance, limits::kMaxPushDistance, "m"};
 inline constexpr Range kFriction{0, limits::kMaxFriction, ""};
 inline constexpr Range kLimitSurfaceC{limits::kMinLimitSurfaceC, limits::kMaxObjectSize, "m"};
+inline constexpr Range kMass{0, limits::kMaxObjectMass, "kg", true};
+inline constexpr Range kObstacleSize{limits::kMinObstacleSize, limits::kMaxObstacleSize, "m"};
+inline constexpr Range kMeshScale{limits::kMinMeshScale, limits::kMaxMeshScale, ""};
 
 /// A node of the document and where it hangs: `key` is the map key it is the value of (a null
 /// node for the root and sequence elements), `path` names it in messages ("objects[1].pose").
@@ -123,6 +126,9 @@ class Reader {
 
   /// An integer in [lo, hi].
   std::optional<int> ReadInt(const Field& field, int lo, int hi);
+
+  /// `true` or `false`, unquoted (YAML 1.1's yes/no/on/off are refused: they read as names).
+  std::optional<bool> ReadBool(const Field& field);
 
   /// A non-empty, valid UTF-8 scalar without control characters: names appear in messages,
   /// pictures and file output, so they must be printable on one line.

@@ -76,7 +76,7 @@ TEST(ComputeRegionReport, RegionsNestAsTheirBoundsRequire) {
   const PolygonSet& g = report.goal_slice_at_estimate->xy;
   EXPECT_TRUE(report.goal_slice_at_estimate->theta.Contains(goal.estimate.theta));
   EXPECT_DOUBLE_EQ(report.goal_slice_at_estimate_area, g.Area());
-  EXPECT_TRUE(scene.support.area.Contains(g));
+  EXPECT_TRUE(scene.SupportOf(scene.GoalObject()).area.Contains(g));
   EXPECT_FALSE(g.Intersects(ngr));
   EXPECT_FALSE(g.ContainsPoint({0.4 - 0.03, 0.0}));  // closer to the edge than the radius
   EXPECT_TRUE(report.goal_contains_uncertainty);

@@ -62,6 +62,58 @@ std::string Edited(const std::string& from, const std::string& to) {
   return testing::EditedOnce(kBase, from, to, "scene");
 }
 
+/// kBase with `line` added to the box's entry (at line 19).
+std::string WithBoxField(const std::string& line) {
+  return Edited("    sigma: [0.01, 0.01, 0.05]\n", "    sigma: [0.01, 0.01, 0.05]\n    " + line + "\n");
+}
+
+/// kBase's support section (lines 2 to 5).
+constexpr const char* kSupportLines =
+    "support:\n"
+    "  name: table\n"
+    "  height: 0.75\n"
+    "  polygon: [[-0.5, -0.5], [0.5, -0.5], [0.5, 0.5], [-0.5, 0.5]]\n";
+
+std::string Without(const std::string& text) { return Edited(text, ""); }
+
+/// kBase with two supports instead of one (7 lines, so objects start at line 9 and the can's
+/// position is at line 14): the table, and a board `shelf` over x in [-0.5, 0.1] at z =
+/// `shelf_height` (whose text, `old_height`, may be edited); then the single occurrence of `from`
+/// replaced by `to`.
+std::string TwoSupports(const std::string& from, const std::string& to, const std::string& old_height = "1.0",
+                        const std::string& shelf_height = "1.0") {
+  std::string shelf =
+      "supports:\n"
+      "  - name: table\n"
+      "    height: 0.75\n"
+      "    polygon: [[-0.5, -0.5], [0.5, -0.5], [0.5, 0.5], [-0.5, 0.5]]\n"
+      "  - name: shelf\n"
+      "    height: 1.0\n"
+      "    polygon: [[-0.5, -0.5], [0.1, -0.5], [0.1, 0.5], [-0.5, 0.5]]\n"
+      "objects:\n";
+  shelf = testing::EditedOnce(shelf, "height: " + old_height, "height: " + shelf_height, "scene");
+  // The box at (0.2, 0.1) is off the shelf; on the table (its z gives 0.75).
+  const std::string text =
+      testing::EditedOnce(Edited(std::string(kSupportLines) + "objects:\n", shelf), "[0.2, 0.1]", "[0.2, 0.1, 0.75]",
+                          "scene");
+  return testing::EditedOnce(text, from, to, "scene");
+}
+
+/// The fields of a box obstacle `wall` clear of kBase's objects (lines 23 to 27 in WithObstacle).
+constexpr const char* kWallBox =
+    "    type: box\n"                     // 23
+    "    dimensions: [0.05, 0.4, 0.3]\n"   // 24
+    "    pose:\n"                          // 25
+    "      position: [0.4, 0.0, 1.0]\n"    // 26
+    "      yaw: 0\n";                      // 27
+
+/// kBase with an obstacle `wall` (line 22) whose fields after its name are `fields`; then, if
+/// given, the single occurrence of `from` replaced by `to`.
+std::string WithObstacle(const std::string& fields, const std::string& from = "", const std::string& to = "") {
+  const std::string text = std::string(kBase) + "obstacles:\n  - name: wall\n" + fields;
+  return from.empty() ? text : testing::EditedOnce(text, from, to, "scene");
+}
+
 /// The diagnostics ParseScene reports for `text` (empty if it loads).
 std::vector<Diagnostic> Problems(const std::string& text) {
   return testing::DiagnosticsOf([&] { ParseScene(text, "test.yaml"); });
@@ -85,10 +137,10 @@ TEST(ParseScene, BaseSceneLoadsWithDefaults) {
   const Scene scene = ParseScene(kBase, "test.yaml");
   EXPECT_EQ(scene.name, "test");
   EXPECT_EQ(scene.file, "test.yaml");
-  EXPECT_EQ(scene.support.name, "table");
-  EXPECT_DOUBLE_EQ(scene.support.height, 0.75);
-  ASSERT_EQ(scene.support.ring.size(), 4u);
-  EXPECT_DOUBLE_EQ(scene.support.area.Area(), 1.0);
+  EXPECT_EQ(scene.supports[0].name, "table");
+  EXPECT_DOUBLE_EQ(scene.supports[0].height, 0.75);
+  ASSERT_EQ(scene.supports[0].ring.size(), 4u);
+  EXPECT_DOUBLE_EQ(scene.supports[0].area.Area(), 1.0);
   ASSERT_EQ(scene.objects.size(), 2u);
   EXPECT_EQ(scene.goal_object, "can");
   EXPECT_EQ(&scene.GoalObject(), &scene.objects[0]);
@@ -145,9 +197,9 @@ TEST(ParseScene, OptionsAreRead) {
 TEST(LoadScene, DefaultScene) {
   const Scene scene = LoadScene((DataDir() / "scenes/tabletop.yaml").string());
   EXPECT_EQ(scene.name, "tabletop");
-  EXPECT_EQ(scene.support.name, "table");
-  EXPECT_DOUBLE_EQ(scene.support.height, 0.75);
-  EXPECT_NEAR(scene.support.area.Area(), 1.2 * 0.8, 1e-12);
+  EXPECT_EQ(scene.supports[0].name, "table");
+  EXPECT_DOUBLE_EQ(scene.supports[0].height, 0.75);
+  EXPECT_NEAR(scene.supports[0].area.Area(), 1.2 * 0.8, 1e-12);
   EXPECT_EQ(scene.objects.size(), 7u);
   EXPECT_EQ(scene.goal_object, "can");
   const SceneObject& can = scene.GoalObject();
@@ -244,7 +296,7 @@ TEST(LoadScene, FixtureDiagnosticsNameTheFile) {
   } catch (const InputError& e) {
     ASSERT_EQ(e.diagnostics().size(), 1u);
     EXPECT_EQ(e.diagnostics()[0].ToString(),
-              path + ":11:5: error: objects[0]: unknown field 'colour' (allowed fields: name, type, dimensions, pose, sigma)");
+              path + ":11:5: error: objects[0]: unknown field 'colour' (allowed fields: name, type, dimensions, pose, sigma, mass, mu, c, movable)");
   }
 }
 
@@ -252,7 +304,7 @@ TEST(LoadScene, FixtureDiagnosticsNameTheFile) {
 TEST(ParseSceneErrors, FullDiagnosticText) {
   EXPECT_EQ(Joined(Problems(Edited("    type: box\n", "    type: box\n    colour: red\n"))),
             "test.yaml:14:5: error: objects[1]: unknown field 'colour' (allowed fields: name, type, dimensions, pose, "
-            "sigma)\n");
+            "sigma, mass, mu, c, movable)\n");
   EXPECT_EQ(Joined(Problems(Edited("height: 0.75", "height: [0.75]"))),
             "test.yaml:4:11: error: support.height: expected a number, got a sequence\n");
   EXPECT_EQ(Joined(Problems(Edited("    dimensions: [0.1, 0.06, 0.2]\n", ""))),
@@ -358,9 +410,9 @@ TEST(ParseSceneErrors, EachProblemIsLocatedAndNamed) {
       {"slices range", std::string(kBase) + "options:\n  uncertainty_slices: 0\n", 22,
        "options.uncertainty_slices: must be in [1, 32], got 0"},
       {"unknown option", std::string(kBase) + "options:\n  tolerance: 1\n", 22,
-       "options: unknown field 'tolerance' (allowed fields: epsilon, uncertainty_slices, goal_slices)"},
+       "options: unknown field 'tolerance' (allowed fields: epsilon, uncertainty_slices, goal_slices, mass, mu, c)"},
       {"unknown top-level field", std::string(kBase) + "arm: ur5\n", 21,
-       "unknown field 'arm' (allowed fields: name, support, objects, goal, options, robot)"},
+       "unknown field 'arm' (allowed fields: name, support, supports, obstacles, objects, goal, options, robot)"},
       {"robot not a map", std::string(kBase) + "robot: ur5\n", 21, "robot: expected a map"},
       {"robot description missing", std::string(kBase) + "robot:\n  description: nowhere.yaml\n  base:\n    position: [0, 0, 1]\n",
        22, "robot.description: 'nowhere.yaml': cannot open the robot description file: No such file or directory"},
@@ -378,7 +430,94 @@ TEST(ParseSceneErrors, EachProblemIsLocatedAndNamed) {
       {"name not UTF-8", Edited("- name: box", "- name: \"b\xc3x\""), 12, "objects[1].name: a name must be valid UTF-8"},
       {"key with a tab", std::string(kBase) + "\"a\\tb\": 1\n", 21, "unknown field 'a\\x09b'"},
       {"syntax error", Edited("[0.12, 0.033]", "[0.12, 0.033"), 10, "invalid YAML: end of sequence flow not found"},
-      {"top level not a map", "- a\n- b\n", 1, "expected a map of scene fields (name, support, objects, goal, options, robot), got a sequence"},
+      {"top level not a map", "- a\n- b\n", 1,
+       "expected a map of scene fields (name, support or supports, obstacles, objects, goal, options, robot), got a "
+       "sequence"},
+      // Physical parameters of objects, and their scene-wide defaults.
+      {"mass zero", WithBoxField("mass: 0"), 19, "objects[1].mass: must be in (0, 100] kg, got 0"},
+      {"mass huge", WithBoxField("mass: 1e9"), 19, "objects[1].mass: must be in (0, 100] kg, got 1e+09"},
+      {"mass not a number", WithBoxField("mass: heavy"), 19, "objects[1].mass: expected a number, got 'heavy'"},
+      {"mu reversed", WithBoxField("mu: [0.8, 0.2]"), 19, "objects[1].mu: expected lo <= hi, got [0.8, 0.2]"},
+      {"mu beyond the maximum", WithBoxField("mu: [0, 11]"), 19, "objects[1].mu[1]: must be in [0, 10], got 11"},
+      {"mu negative", WithBoxField("mu: -0.1"), 19, "objects[1].mu: must be in [0, 10], got -0.1"},
+      {"mu arity", WithBoxField("mu: [0.1, 0.2, 0.3]"), 19,
+       "objects[1].mu: expected a range [lo, hi] or one number, got 3 numbers"},
+      {"c beyond the bounding radius", WithBoxField("c: [0.01, 0.07]"), 19,
+       "objects[1].c: c must be <= the bounding radius 0.0583095 m of the object (no pressure distribution has "
+       "more), got 0.07"},
+      {"c zero", WithBoxField("c: [0, 0.01]"), 19, "objects[1].c[0]: must be in [0.0001, 1] m, got 0"},
+      {"movable not a bool", WithBoxField("movable: yes"), 19, "objects[1].movable: expected true or false, got 'yes'"},
+      {"movable quoted", WithBoxField("movable: 'true'"), 19,
+       "objects[1].movable: expected true or false, got the quoted string 'true'"},
+      {"options mass", std::string(kBase) + "options:\n  mass: -1\n", 22, "options.mass: must be in (0, 100] kg, got -1"},
+      {"options mu reversed", std::string(kBase) + "options:\n  mu: [1, 0]\n", 22,
+       "options.mu: expected lo <= hi, got [1, 0]"},
+      {"options c beyond an object's radius", std::string(kBase) + "options:\n  c: [0.01, 0.05]\n", 22,
+       "options.c: c must be <= the bounding radius 0.033 m of objects[0] 'can' (no pressure distribution has more), "
+       "got 0.05; give that object its own 'c'"},
+      // Supports.
+      {"support and supports", std::string(kBase) + "supports: []\n", 21, "give either 'support' or 'supports', not both"},
+      {"no support", Without(kSupportLines), 1, "missing field 'support' (or 'supports', a list of them)"},
+      {"supports empty", Edited(kSupportLines, "supports: []\n"), 2, "supports: expected a sequence of supports, got an empty one"},
+      {"supports not a list", Edited(kSupportLines, "supports: 3\n"), 2, "supports: expected a sequence of supports, got '3'"},
+      {"supports entry bad", Edited(kSupportLines, "supports:\n  - name: table\n    height: 0.75\n"), 3,
+       "supports[0]: missing field 'polygon'"},
+      {"z at no support", TwoSupports("[0.0, 0.0]", "[0.0, 0.0, 0.9]"), 14,
+       "objects[0] 'can': z = 0.9 but no support is at that height ('table' at z = 0.75, 'shelf' at z = 1)"},
+      {"on several supports", TwoSupports("[0.0, 0.0]", "[-0.2, 0.0]"), 14,
+       "objects[0] 'can': footprint at the estimated pose lies on several supports ('table' at z = 0.75, 'shelf' at "
+       "z = 1): give the position's z to choose one"},
+      {"on no support", TwoSupports("[0.0, 0.0]", "[0.6, 0.0]"), 14,
+       "objects[0] 'can': footprint at the estimated pose is not inside any support ('table' at z = 0.75, 'shelf' at "
+       "z = 1)"},
+      {"on no support at its z", TwoSupports("[0.0, 0.0]", "[0.6, 0.0, 1.0]"), 14,
+       "objects[0] 'can': footprint at the estimated pose is not inside support 'shelf'"},
+      {"under another support's slab", TwoSupports("[0.0, 0.0]", "[-0.2, 0.0, 0.75]", "1.0", "0.8"), 14,
+       "objects[0] 'can' overlaps support 'shelf' at its estimated pose"},
+      {"duplicate support name", TwoSupports("name: shelf", "name: table"), 6,
+       "supports[1]: duplicate name 'table' (first used by supports[0] at line 3; supports and obstacles share one set "
+       "of names)"},
+      // Obstacles.
+      {"obstacles not a list", std::string(kBase) + "obstacles: 3\n", 21, "obstacles: expected a sequence of obstacles, got '3'"},
+      {"obstacle type unknown", WithObstacle("    type: sphere\n"), 23,
+       "obstacles[0].type: unknown obstacle type 'sphere' (allowed: box, mesh)"},
+      {"obstacle type missing", WithObstacle(""), 22, "obstacles[0]: missing field 'type'"},
+      {"obstacle box without dimensions", WithObstacle("    type: box\n"), 22,
+       "obstacles[0]: missing field 'dimensions' (a box's [x, y, z] full sizes)"},
+      {"obstacle box arity", WithObstacle("    type: box\n    dimensions: [0.1, 0.1]\n"), 24,
+       "obstacles[0].dimensions: a box needs 3 dimensions [x, y, z], got 2 numbers"},
+      {"obstacle box huge", WithObstacle("    type: box\n    dimensions: [0.1, 0.1, 20]\n"), 24,
+       "obstacles[0].dimensions[2]: must be in [0.001, 10] m, got 20"},
+      {"obstacle box with a mesh", WithObstacle("    type: box\n    dimensions: [0.1, 0.1, 0.1]\n    mesh: a.obj\n"), 25,
+       "obstacles[0]: 'mesh' is for obstacles of type 'mesh'"},
+      {"obstacle mesh with dimensions", WithObstacle("    type: mesh\n    mesh: a.obj\n    dimensions: [1, 1, 1]\n"), 25,
+       "obstacles[0]: 'dimensions' is for obstacles of type 'box' (a mesh's size is its file's, times 'scale')"},
+      {"obstacle mesh missing", WithObstacle("    type: mesh\n"), 22,
+       "obstacles[0]: missing field 'mesh' (the mesh file, relative to the scene file)"},
+      {"obstacle mesh file missing", WithObstacle("    type: mesh\n    mesh: nowhere.obj\n"), 24,
+       "obstacles[0].mesh: 'nowhere.obj': cannot open the mesh file"},
+      {"obstacle mesh scale zero", WithObstacle("    type: mesh\n    mesh: a.obj\n    scale: 0\n"), 25,
+       "obstacles[0].scale: must be in [1e-06, 1e+06], got 0"},
+      {"obstacle mesh scale arity", WithObstacle("    type: mesh\n    mesh: a.obj\n    scale: [1, 1]\n"), 25,
+       "obstacles[0].scale: expected a factor or [x, y, z], got 2 numbers"},
+      {"obstacle position arity", WithObstacle(kWallBox, "[0.4, 0.0, 1.0]", "[0.4, 0.0]"), 26,
+       "obstacles[0].pose.position: expected [x, y, z], got 2 numbers"},
+      {"obstacle not about z", WithObstacle(kWallBox, "      yaw: 0\n", "      orientation: [0.6, 0, 0, 0.8]\n"), 27,
+       "obstacles[0].pose.orientation: not a rotation about z: x and y must be 0, got x = 0.6, y = 0"},
+      {"obstacle yaw and orientation",
+       WithObstacle(kWallBox, "      yaw: 0\n", "      yaw: 0\n      orientation: [0, 0, 0, 1]\n"), 26,
+       "obstacles[0].pose: give either 'yaw' or 'orientation', not both"},
+      {"obstacle without a pose", WithObstacle(kWallBox, "    pose:\n      position: [0.4, 0.0, 1.0]\n      yaw: 0\n", ""),
+       22, "obstacles[0]: missing field 'pose'"},
+      {"obstacle out of range", WithObstacle(kWallBox, "[0.4, 0.0, 1.0]", "[99.99, 0.0, 1.0]"), 26,
+       "obstacles[0].pose: the obstacle reaches beyond 100 m of the world origin"},
+      {"obstacle overlapping an object", WithObstacle(kWallBox, "[0.4, 0.0, 1.0]", "[0.0, 0.0, 1.0]"), 11,
+       "objects[0] 'can' overlaps obstacle 'wall' at its estimated pose"},
+      {"obstacle named like the support", WithObstacle(kWallBox, "name: wall", "name: table"), 22,
+       "obstacles[0]: duplicate name 'table' (first used by support at line 3; supports and obstacles share one set of "
+       "names)"},
+      {"obstacle unknown field", WithObstacle(kWallBox + std::string("    colour: red\n")), 28,
+       "obstacles[0]: unknown field 'colour' (allowed fields: name, type, dimensions, mesh, scale, pose)"},
   };
   for (const BadCase& c : cases) {
     const std::vector<Diagnostic> problems = Problems(c.text);
@@ -548,6 +687,214 @@ TEST(ParseSceneRobustness, HostileDocuments) {
       std::string("name: \0nul\n", 11),
   };
   for (std::size_t i = 0; i < texts.size(); ++i) ExpectLoadsOrDiagnoses(texts[i], "hostile document " + std::to_string(i));
+}
+
+// Scenes for the action library: physical parameters, supports, obstacles. -------------------
+
+fs::path TestScenes() { return fs::path(PUSHGRASP_TEST_DATA_DIR) / "scenes"; }
+
+void ExpectRanges(const mechanics::PushParameterRanges& got, const mechanics::PushParameterRanges& want,
+                  const std::string& what) {
+  EXPECT_EQ(got.mu_lo, want.mu_lo) << what;
+  EXPECT_EQ(got.mu_hi, want.mu_hi) << what;
+  EXPECT_EQ(got.c_lo, want.c_lo) << what;
+  EXPECT_EQ(got.c_hi, want.c_hi) << what;
+  EXPECT_EQ(got.cof_offsets, want.cof_offsets) << what;
+}
+
+TEST(ParseScene, PhysicalParametersDefaultToTheDocumentedValues) {
+  const Scene scene = ParseScene(kBase, "test.yaml");
+  ASSERT_EQ(scene.supports.size(), 1u);
+  EXPECT_TRUE(scene.obstacles.empty());
+  EXPECT_DOUBLE_EQ(scene.options.mass, kDefaultMass);
+  for (const SceneObject& object : scene.objects) {
+    EXPECT_EQ(object.mass, kDefaultMass) << object.name;
+    EXPECT_TRUE(object.movable) << object.name;
+    EXPECT_EQ(object.support, 0u) << object.name;
+    EXPECT_EQ(&scene.SupportOf(object), &scene.supports[0]) << object.name;
+    EXPECT_FALSE(object.c.has_value()) << object.name;
+    // The defaults are regions' own: mu in [0, 1], c from PushParameterRanges::Defaults.
+    ExpectRanges(PushRanges(object), mechanics::PushParameterRanges::Defaults(object.shape), object.name);
+  }
+}
+
+TEST(ParseScene, PhysicalParametersAreReadAndTheObjectsOwnWin) {
+  const Scene scene = ParseScene(WithBoxField("mass: 2.5\n    mu: [0.2, 0.5]\n    c: [0.01, 0.05]\n    movable: false") +
+                                     "options:\n  mass: 0.3\n  mu: 0.4\n",
+                                 "test.yaml");
+  const SceneObject& can = scene.objects[0];
+  const SceneObject& box = scene.objects[1];
+  EXPECT_DOUBLE_EQ(can.mass, 0.3);  // the options' defaults
+  EXPECT_EQ(can.mu, (ParameterInterval{0.4, 0.4}));
+  EXPECT_TRUE(can.movable);
+  EXPECT_DOUBLE_EQ(box.mass, 2.5);  // its own
+  EXPECT_EQ(box.mu, (ParameterInterval{0.2, 0.5}));
+  EXPECT_EQ(box.c, (ParameterInterval{0.01, 0.05}));
+  EXPECT_FALSE(box.movable);
+  const mechanics::PushParameterRanges ranges = PushRanges(box);
+  EXPECT_EQ(ranges.mu_lo, 0.2);
+  EXPECT_EQ(ranges.mu_hi, 0.5);
+  EXPECT_EQ(ranges.c_lo, 0.01);
+  EXPECT_EQ(ranges.c_hi, 0.05);
+  const mechanics::PushParameterRanges can_ranges = PushRanges(can);
+  EXPECT_EQ(can_ranges.mu_lo, 0.4);
+  EXPECT_EQ(can_ranges.c_hi, mechanics::PushParameterRanges::Defaults(can.shape).c_hi);
+}
+
+TEST(ParseScene, TheOptionsCAppliesToObjectsWithoutTheirOwn) {
+  const Scene scene =
+      ParseScene(WithBoxField("c: [0.02, 0.05]") + "options:\n  c: [0.01, 0.03]\n", "test.yaml");
+  EXPECT_EQ(scene.objects[0].c, (ParameterInterval{0.01, 0.03}));
+  EXPECT_EQ(scene.objects[1].c, (ParameterInterval{0.02, 0.05}));
+  EXPECT_EQ(PushRanges(scene.objects[0]).c_hi, 0.03);
+}
+
+TEST(PushRanges, RefusesRangesNoLoadedSceneHas) {
+  SceneObject object = ParseScene(kBase, "test.yaml").objects[0];
+  object.c = ParameterInterval{0.01, 0.5};  // beyond the can's radius
+  EXPECT_THROW(PushRanges(object), std::invalid_argument);
+  object.c.reset();
+  object.mu = ParameterInterval{0.5, 0.1};
+  EXPECT_THROW(PushRanges(object), std::invalid_argument);
+}
+
+TEST(ParseScene, SingleSupportAndAListOfOneAreTheSameScene) {
+  const Scene single = ParseScene(kBase, "test.yaml");
+  const Scene list = ParseScene(Edited(kSupportLines,
+                                       "supports:\n"
+                                       "  - name: table\n"
+                                       "    height: 0.75\n"
+                                       "    polygon: [[-0.5, -0.5], [0.5, -0.5], [0.5, 0.5], [-0.5, 0.5]]\n"),
+                                "test.yaml");
+  ASSERT_EQ(list.supports.size(), 1u);
+  EXPECT_EQ(list.supports[0].name, single.supports[0].name);
+  EXPECT_EQ(list.supports[0].height, single.supports[0].height);
+  EXPECT_TRUE(list.supports[0].area == single.supports[0].area);
+  ASSERT_EQ(list.objects.size(), single.objects.size());
+  for (std::size_t i = 0; i < list.objects.size(); ++i) EXPECT_EQ(list.objects[i].support, 0u);
+}
+
+TEST(ParseScene, ObjectsRestOnTheSupportTheirZAndFootprintChoose) {
+  // The can on the shelf by its z, the box on the table (off the shelf's polygon).
+  const Scene scene = ParseScene(TwoSupports("[0.0, 0.0]", "[-0.2, 0.0, 1.0]"), "test.yaml");
+  ASSERT_EQ(scene.supports.size(), 2u);
+  EXPECT_EQ(scene.SupportOf(scene.objects[0]).name, "shelf");
+  EXPECT_EQ(scene.SupportOf(scene.objects[1]).name, "table");
+  // Footprints that overlap top-down but not in height are not an overlap: the can on the table
+  // below the shelf (0.75 to 0.87 m) and a flat box on the shelf above it.
+  const Scene stacked = ParseScene(
+      testing::EditedOnce(TwoSupports("[0.0, 0.0]", "[-0.3, 0.0, 0.75]", "1.0", "0.95"), "[0.2, 0.1, 0.75]",
+                          "[-0.3, 0.0, 0.95]", "scene"),
+      "test.yaml");
+  EXPECT_EQ(stacked.SupportOf(stacked.objects[0]).name, "table");
+  EXPECT_EQ(stacked.SupportOf(stacked.objects[1]).name, "shelf");
+}
+
+TEST(LoadScene, TheShelfLoadsWithItsWallsBackAndCeiling) {
+  const Scene scene = LoadScene((TestScenes() / "shelf.yaml").string());
+  ASSERT_EQ(scene.supports.size(), 1u);
+  EXPECT_EQ(scene.supports[0].name, "board");
+  EXPECT_DOUBLE_EQ(scene.supports[0].height, 0.9);
+  ASSERT_EQ(scene.obstacles.size(), 4u);
+  const std::vector<std::string> names = {"left_wall", "right_wall", "back", "ceiling"};
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    const SceneObstacle& obstacle = scene.obstacles[i];
+    EXPECT_EQ(obstacle.name, names[i]);
+    ASSERT_TRUE(obstacle.box.has_value()) << obstacle.name;
+    EXPECT_TRUE(obstacle.mesh.IsClosed()) << obstacle.name;
+    EXPECT_NEAR(obstacle.mesh.SignedVolume(), obstacle.box->size.prod(), 1e-12) << obstacle.name;
+    // The box's position is its centre.
+    EXPECT_TRUE(obstacle.mesh.Bounds().center().isApprox(obstacle.box->X_WB.translation(), 1e-12)) << obstacle.name;
+  }
+  const Eigen::AlignedBox3d wall = scene.obstacles[0].mesh.Bounds();
+  EXPECT_NEAR(wall.min().x(), -0.44, 1e-12);
+  EXPECT_NEAR(wall.max().x(), -0.40, 1e-12);
+  EXPECT_NEAR(wall.max().z(), 1.34, 1e-12);
+  const Eigen::AlignedBox3d ceiling = scene.obstacles[3].mesh.Bounds();
+  EXPECT_NEAR(ceiling.min().z(), 1.30, 1e-12);
+
+  ASSERT_EQ(scene.objects.size(), 5u);
+  const SceneObject& tin = scene.objects[4];
+  EXPECT_EQ(tin.name, "paint_tin");
+  EXPECT_FALSE(tin.movable);
+  EXPECT_DOUBLE_EQ(tin.mass, 4.0);
+  EXPECT_EQ(scene.objects[0].mu, (ParameterInterval{0.2, 0.6}));  // the can's own
+  EXPECT_EQ(scene.objects[1].mu, (ParameterInterval{0.1, 0.8}));  // the options'
+  EXPECT_EQ(scene.objects[2].c, (ParameterInterval{0.03, 0.1}));
+  for (const SceneObject& object : scene.objects) EXPECT_EQ(object.support, 0u) << object.name;
+  ASSERT_TRUE(scene.robot.has_value());
+  EXPECT_TRUE(scene.robot->base.translation().isApprox(Eigen::Vector3d(0.0, -0.7, 1.0)));
+}
+
+TEST(LoadScene, TwoTablesPutTheCanOnTheSideTable) {
+  const Scene scene = LoadScene((TestScenes() / "two_tables.yaml").string());
+  ASSERT_EQ(scene.supports.size(), 2u);
+  EXPECT_EQ(scene.supports[1].name, "side_table");
+  const SceneObject& can = scene.GoalObject();
+  EXPECT_EQ(can.name, "can");
+  EXPECT_EQ(scene.SupportOf(can).name, "side_table");
+  EXPECT_EQ(scene.SupportOf(scene.objects[1]).name, "side_table");  // the mug, by its footprint alone
+  EXPECT_EQ(scene.SupportOf(scene.objects[2]).name, "table");
+  EXPECT_EQ(scene.SupportOf(scene.objects[3]).name, "table");
+  EXPECT_DOUBLE_EQ(scene.objects[2].mass, 0.4);  // options.mass
+  EXPECT_FALSE(scene.objects[3].movable);
+}
+
+TEST(LoadScene, TheShippedScenesKeepTheirObjectsAndGainMasses) {
+  for (const char* name : {"tabletop.yaml", "box_goal.yaml"}) {
+    const Scene scene = LoadScene((DataDir() / "scenes" / name).string());
+    ASSERT_EQ(scene.supports.size(), 1u) << name;
+    EXPECT_EQ(scene.supports[0].name, "table") << name;
+    EXPECT_TRUE(scene.obstacles.empty()) << name;
+    ASSERT_EQ(scene.objects.size(), 7u) << name;
+    const SceneObject& dumbbell = scene.objects[5];
+    EXPECT_EQ(dumbbell.name, "dumbbell") << name;
+    EXPECT_FALSE(dumbbell.movable) << name;
+    EXPECT_DOUBLE_EQ(dumbbell.mass, 4.0) << name;
+    for (const SceneObject& object : scene.objects) {
+      if (&object != &dumbbell) {
+        EXPECT_TRUE(object.movable) << name << " " << object.name;
+        EXPECT_LT(object.mass, 1.0) << name << " " << object.name << " (only the dumbbell is heavy)";
+      }
+      PushRanges(object);  // valid
+    }
+  }
+}
+
+TEST(ParseScene, MeshObstaclesAreReadBesideTheSceneFileScaledAndPosed) {
+  // The shelf's back as a mesh (0.88 x 0.04 x 0.43 m about its origin), turned a quarter and halved in x.
+  const std::string text = std::string(kBase) +
+                           "obstacles:\n"
+                           "  - name: back\n"
+                           "    type: mesh\n"
+                           "    mesh: meshes/shelf_back.obj\n"
+                           "    scale: [0.5, 1, 1]\n"
+                           "    pose:\n"
+                           "      position: [0.7, 0.0, 1.0]\n"
+                           "      yaw: 1.5707963267948966\n";
+  const Scene scene = ParseScene(text, (TestScenes() / "inline.yaml").string());
+  ASSERT_EQ(scene.obstacles.size(), 1u);
+  const SceneObstacle& back = scene.obstacles[0];
+  EXPECT_FALSE(back.box.has_value());
+  EXPECT_EQ(fs::path(back.mesh_file), TestScenes() / "meshes/shelf_back.obj");
+  EXPECT_TRUE(back.mesh.IsClosed());
+  // assimp reads the file's coordinates as floats: within 1e-8 m.
+  const Eigen::AlignedBox3d bounds = back.mesh.Bounds();
+  EXPECT_LT((bounds.min() - Eigen::Vector3d(0.68, -0.22, 0.785)).cwiseAbs().maxCoeff(), 1e-8) << bounds.min().transpose();
+  EXPECT_LT((bounds.max() - Eigen::Vector3d(0.72, 0.22, 1.215)).cwiseAbs().maxCoeff(), 1e-8) << bounds.max().transpose();
+}
+
+TEST(ParseScene, AnOpenObstacleMeshIsRefusedAtItsField) {
+  const fs::path bad = fs::path(PUSHGRASP_TEST_DATA_DIR) / "bad/scene";
+  const std::vector<Diagnostic> problems = testing::DiagnosticsOf([&] {
+    ParseScene(std::string(kBase) + "obstacles:\n  - name: bin\n    type: mesh\n    mesh: meshes/open_box.obj\n"
+                                    "    pose:\n      position: [0.7, 0.0, 1.0]\n",
+               (bad / "inline.yaml").string());
+  });
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_EQ(problems[0].line, 24);
+  EXPECT_NE(problems[0].message.find("obstacles[0].mesh: '"), std::string::npos) << problems[0].message;
+  EXPECT_NE(problems[0].message.find("the mesh is not closed"), std::string::npos) << problems[0].message;
 }
 
 }  // namespace

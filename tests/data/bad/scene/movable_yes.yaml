@@ -1,0 +1,15 @@
+# YAML 1.1's yes is not a boolean here.
+name: movable_yes
+support:
+  name: table
+  height: 0.75
+  polygon: [[-0.6, -0.4], [0.6, -0.4], [0.6, 0.4], [-0.6, 0.4]]
+objects:
+  - name: can
+    type: cylinder
+    dimensions: [0.12, 0.033]
+    pose:
+      position: [0.0, 0.0]
+    movable: yes
+goal:
+  object: can
