@@ -9,21 +9,25 @@ namespace pushgrasp::planner {
 ActionEnvironment MakeActionEnvironment(const Scene& scene, const LoadedRobot& robot, ActionOptions options) {
   if (!scene.robot) throw std::invalid_argument("scene '" + scene.name + "' has no robot section");
   robot::Arm arm(robot.model, robot.chain, scene.robot->base);
-  std::vector<regions::SupportSurface> supports{scene.support.Surface()};
+  std::vector<regions::SupportSurface> supports;
   std::vector<StaticBody> statics;
-  const double top = scene.support.height;
-  statics.push_back({scene.support.name, geometry::PrismMesh(geometry::Prism(scene.support.area.ToDoubles(),
-                                                                             top - kSupportThickness, top))});
+  for (const SceneSupport& support : scene.supports) {
+    supports.push_back(support.Surface());
+    statics.push_back({support.name, SupportSlabMesh(support)});
+  }
+  for (const SceneObstacle& obstacle : scene.obstacles) statics.push_back({obstacle.name, obstacle.mesh});
   std::vector<ObjectState> objects;
   for (const SceneObject& scene_object : scene.objects) {
     ObjectState object;
     object.name = scene_object.name;
     object.shape = scene_object.shape;
-    object.ranges = mechanics::PushParameterRanges::Defaults(scene_object.shape);
+    object.ranges = PushRanges(scene_object);
     object.uncertainty =
         regions::UncertaintyRegionOuter(scene_object.shape, scene_object.estimate, scene.options.Uncertainty());
     object.estimate = {scene_object.estimate.x, scene_object.estimate.y};
-    object.support = 0;
+    object.support = static_cast<int>(scene_object.support);
+    object.mass = scene_object.mass;
+    object.movable = scene_object.movable;
     objects.push_back(std::move(object));
   }
   return ActionEnvironment(std::move(arm), robot.hand, 3.0, std::move(supports), std::move(statics),
