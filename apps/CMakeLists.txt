@@ -9,11 +9,16 @@ add_library(pushgrasp_cli
   pushgrasp/drawing.cpp
   pushgrasp/capture_command.cpp
   pushgrasp/robot_command.cpp
+  pushgrasp/capture_cache.cpp
+  pushgrasp/precompute_command.cpp
 )
 target_link_libraries(pushgrasp_cli
   PUBLIC pushgrasp::planner pushgrasp::planner_io
   PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json pushgrasp_warnings)
-target_compile_definitions(pushgrasp_cli PRIVATE PUSHGRASP_VERSION="${PROJECT_VERSION}")
+# The shipped capture traces are read from the source tree the binary was built from (a fresh
+# clone's build and CI both have it; a binary moved elsewhere finds none, which only costs time).
+target_compile_definitions(pushgrasp_cli PRIVATE PUSHGRASP_VERSION="${PROJECT_VERSION}"
+  PUSHGRASP_SHIPPED_CAPTURES_DIR="${PROJECT_SOURCE_DIR}/data/captures")
 
 add_executable(pushgrasp pushgrasp/main.cpp)
 target_link_libraries(pushgrasp PRIVATE pushgrasp_cli pushgrasp_warnings)

@@ -13,6 +13,8 @@ add_library(pushgrasp_regions
   capture_region.cpp
   box_capture.cpp
   sweep_capture.cpp
+  capture_trace_io.cpp
+  capture_library.cpp
 )
 add_library(pushgrasp::regions ALIAS pushgrasp_regions)
 # TBB: box capture traces its lateral samples in parallel (box_capture.cpp only; no TBB in headers).

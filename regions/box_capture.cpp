@@ -327,7 +327,14 @@ std::pair<CaptureTrace, PolygonSet> BoxCaptureSlices::Slice(const ThetaInterval&
   const Representative mechanical = RepresentativeOf(theta, capture_.HalfTurnSymmetric(), capture_.MirrorSymmetric());
   const auto trace = EntryOf(traces_, mechanical.key, mutex_);
   std::call_once(trace->flag, [&] {
-    trace->value = capture_.Trace(mechanical.theta);
+    std::optional<CaptureTrace> stored = store_ ? store_->Load(mechanical.theta) : std::nullopt;
+    if (stored) {
+      trace->value = std::move(*stored);
+      trace->value.simulations = 0;  // none run here
+    } else {
+      trace->value = capture_.Trace(mechanical.theta);
+      if (store_) store_->Save(trace->value);
+    }
     trace->ready.store(true, std::memory_order_release);
   });
   CaptureTrace trace_here = mechanical.mirrored ? MirroredTrace(trace->value) : trace->value;

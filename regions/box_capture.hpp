@@ -176,13 +176,30 @@ class BoxCapture {
   bool half_turn_symmetric_ = false, mirror_symmetric_ = false;
 };
 
+/// Where BoxCaptureSlices keeps traces beyond its own life (capture_library.hpp keeps them on
+/// disk): asked for a representative slice's trace before that slice is traced, and given every
+/// trace made. One store serves one BoxCapture's inputs; it must be safe to call from several
+/// threads at once, and it throws nothing (a store that cannot read or write only costs time).
+class CaptureTraceStore {
+ public:
+  virtual ~CaptureTraceStore() = default;
+  /// The stored trace of the representative slice `theta` (its `theta` equal to the argument,
+  /// exactly), or nullopt when there is none that can be trusted.
+  virtual std::optional<CaptureTrace> Load(const ThetaInterval& theta) const = 0;
+  /// Keeps `trace`, the trace of the representative slice trace.theta, just traced.
+  virtual void Save(const CaptureTrace& trace) const = 0;
+};
+
 /// The slices of a BoxCapture's regions, traced when first asked for and shared between slices
 /// that its symmetries map onto each other (a half turn; the mirror x -> -x, theta -> -theta).
 /// Thread-safe: const methods may run concurrently; each representative slice is traced once,
 /// by the first thread that asks for it (others asking for it wait; other slices go on).
+/// With a `store`, a representative slice is first looked up there (a stored trace costs no
+/// simulation) and every trace made is given to it.
 class BoxCaptureSlices {
  public:
-  explicit BoxCaptureSlices(BoxCapture capture) : capture_(std::move(capture)) {}
+  explicit BoxCaptureSlices(BoxCapture capture, std::shared_ptr<const CaptureTraceStore> store = nullptr)
+      : capture_(std::move(capture)), store_(std::move(store)) {}
 
   /// The inner polygon of the region for push distance d on slice `theta`.
   PolygonSet Region(const ThetaInterval& theta, double distance) const;
@@ -190,7 +207,8 @@ class BoxCaptureSlices {
   std::pair<CaptureTrace, PolygonSet> Slice(const ThetaInterval& theta) const;
 
   const BoxCapture& capture() const { return capture_; }
-  /// Simulations run for the traces completed so far.
+  /// Simulations run for the traces completed so far (by this object: a trace from the store
+  /// counts none).
   long long Simulations() const;
 
  private:
@@ -208,6 +226,7 @@ class BoxCaptureSlices {
                                           std::mutex& mutex);
 
   BoxCapture capture_;
+  std::shared_ptr<const CaptureTraceStore> store_;
   // By representative slice: its lower end in units of 1e-9 rad.
   mutable std::mutex mutex_;
   mutable std::map<long long, std::shared_ptr<Once<CaptureTrace>>> traces_;

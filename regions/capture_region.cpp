@@ -43,13 +43,15 @@ struct PushGraspCapture::Impl {
   std::optional<DiskCapture> disk;
   std::optional<BoxCaptureSlices> box;
 
-  Impl(const ObjectShape& s, const HandGeometry& h, double a, const PushParameterRanges& r, const CaptureOptions& o)
+  Impl(const ObjectShape& s, const HandGeometry& h, double a, const PushParameterRanges& r, const CaptureOptions& o,
+       std::shared_ptr<const CaptureTraceStore> store)
       : shape(s), hand(h), aperture(a), ranges(r), options(o), slicing(Slicing(s, o)) {
     ranges.Validate(shape);
     if (shape.kind() == ObjectShape::Kind::kCylinder) {
       disk.emplace(shape.radius(), hand, aperture, ranges.mu_hi, ranges.c_hi);
     } else {
-      box.emplace(BoxCapture(shape, hand, aperture, ranges, options.box ? *options.box : BoxCaptureOptions{}));
+      box.emplace(BoxCapture(shape, hand, aperture, ranges, options.box ? *options.box : BoxCaptureOptions{}),
+                  std::move(store));
     }
   }
 
@@ -87,7 +89,11 @@ struct PushGraspCapture::Impl {
 
 PushGraspCapture::PushGraspCapture(const ObjectShape& shape, const HandGeometry& hand, double aperture,
                                    const PushParameterRanges& ranges, const CaptureOptions& options)
-    : impl_(std::make_unique<Impl>(shape, hand, aperture, ranges, options)) {}
+    : PushGraspCapture(shape, hand, aperture, ranges, options, nullptr) {}
+PushGraspCapture::PushGraspCapture(const ObjectShape& shape, const HandGeometry& hand, double aperture,
+                                   const PushParameterRanges& ranges, const CaptureOptions& options,
+                                   std::shared_ptr<const CaptureTraceStore> store)
+    : impl_(std::make_unique<Impl>(shape, hand, aperture, ranges, options, std::move(store))) {}
 PushGraspCapture::~PushGraspCapture() = default;
 PushGraspCapture::PushGraspCapture(PushGraspCapture&&) noexcept = default;
 PushGraspCapture& PushGraspCapture::operator=(PushGraspCapture&&) noexcept = default;

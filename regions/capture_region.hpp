@@ -24,6 +24,7 @@ using mechanics::ObjectShape;
 using mechanics::PushParameterRanges;
 
 struct BoxCaptureOptions;
+class CaptureTraceStore;
 
 struct CaptureOptions {
   /// Cylinders: the certified gap asked for (every captured pose is within it of the region).
@@ -114,6 +115,12 @@ class PushGraspCapture {
   /// object cannot pass, bad ranges or options.
   PushGraspCapture(const ObjectShape& shape, const HandGeometry& hand, double aperture,
                    const PushParameterRanges& ranges, const CaptureOptions& options = {});
+  /// The same, with box traces looked up in `store` before they are traced and kept there after
+  /// (box_capture.hpp, CaptureTraceStore: it must hold traces of exactly these inputs;
+  /// capture_library.hpp makes such stores). Ignored for cylinders; null: no store.
+  PushGraspCapture(const ObjectShape& shape, const HandGeometry& hand, double aperture,
+                   const PushParameterRanges& ranges, const CaptureOptions& options,
+                   std::shared_ptr<const CaptureTraceStore> store);
   ~PushGraspCapture();
   PushGraspCapture(PushGraspCapture&&) noexcept;
   PushGraspCapture& operator=(PushGraspCapture&&) noexcept;

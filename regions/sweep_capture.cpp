@@ -33,12 +33,13 @@ struct SweepCapture::Impl {
   std::optional<BoxCaptureSlices> box;
 
   Impl(const ObjectShape& s, const HandGeometry& h, double a, const PushParameterRanges& ranges,
-       const CaptureOptions& o)
+       const CaptureOptions& o, std::shared_ptr<const CaptureTraceStore> store)
       : shape(s), hand(h), aperture(a), options(o), profile(h.SweepProfile(a)) {
     ranges.Validate(shape);
     if (shape.kind() == ObjectShape::Kind::kBox) {
       box.emplace(BoxCapture(shape, hand, aperture, ranges, options.box ? *options.box : BoxCaptureOptions{},
-                             PushAction::kSweep));
+                             PushAction::kSweep),
+                  std::move(store));
     }
   }
 
@@ -79,7 +80,11 @@ struct SweepCapture::Impl {
 
 SweepCapture::SweepCapture(const ObjectShape& shape, const HandGeometry& hand, double aperture,
                            const PushParameterRanges& ranges, const CaptureOptions& options)
-    : impl_(std::make_unique<Impl>(shape, hand, aperture, ranges, options)) {}
+    : SweepCapture(shape, hand, aperture, ranges, options, nullptr) {}
+SweepCapture::SweepCapture(const ObjectShape& shape, const HandGeometry& hand, double aperture,
+                           const PushParameterRanges& ranges, const CaptureOptions& options,
+                           std::shared_ptr<const CaptureTraceStore> store)
+    : impl_(std::make_unique<Impl>(shape, hand, aperture, ranges, options, std::move(store))) {}
 SweepCapture::~SweepCapture() = default;
 SweepCapture::SweepCapture(SweepCapture&&) noexcept = default;
 SweepCapture& SweepCapture::operator=(SweepCapture&&) noexcept = default;

@@ -44,6 +44,10 @@ class SweepCapture {
   /// or options.
   SweepCapture(const ObjectShape& shape, const HandGeometry& hand, double aperture, const PushParameterRanges& ranges,
                const CaptureOptions& options = {});
+  /// The same, with box traces looked up in `store` first and kept there (as PushGraspCapture's
+  /// overload; the store must hold sweep traces of exactly these inputs). Null: no store.
+  SweepCapture(const ObjectShape& shape, const HandGeometry& hand, double aperture, const PushParameterRanges& ranges,
+               const CaptureOptions& options, std::shared_ptr<const CaptureTraceStore> store);
   ~SweepCapture();
   SweepCapture(SweepCapture&&) noexcept;
   SweepCapture& operator=(SweepCapture&&) noexcept;

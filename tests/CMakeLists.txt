@@ -41,7 +41,10 @@ pushgrasp_test(mechanics_property_tests
 pushgrasp_test(regions_unit_tests
   SOURCES unit/regions/soundness_test.cpp unit/regions/sliced_region_test.cpp unit/regions/pose_region_test.cpp
           unit/regions/disk_capture_test.cpp unit/regions/capture_region_test.cpp
+          unit/regions/capture_library_test.cpp
   LIBS pushgrasp::regions)
+# The shipped capture traces (data/captures) are compared with fresh ones.
+target_compile_definitions(regions_unit_tests PRIVATE PUSHGRASP_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 
 # Capture regions against the forward simulator: tens of thousands of simulations, so in an
 # executable of their own that ctest runs beside the others. The sanitizer build looks for memory
@@ -83,6 +86,7 @@ pushgrasp_test(planner_unit_tests
   SOURCES unit/planner/io/scene_file_test.cpp unit/planner/io/hand_file_test.cpp unit/planner/region_report_test.cpp
           unit/planner/io/simulation_file_test.cpp unit/planner/io/robot_file_test.cpp unit/planner/collision_scene_test.cpp unit/apps/cli_test.cpp unit/apps/simulate_command_test.cpp
           unit/apps/capture_command_test.cpp unit/apps/robot_command_test.cpp unit/apps/output_test.cpp
+          unit/apps/precompute_command_test.cpp
   LIBS pushgrasp::planner pushgrasp::planner_io pushgrasp_cli nlohmann_json::nlohmann_json)
 target_compile_definitions(planner_unit_tests PRIVATE
   PUSHGRASP_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data"

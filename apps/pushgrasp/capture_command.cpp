@@ -16,6 +16,7 @@
 #include "geometry/physical_limits.hpp"
 #include "planner/io/hand_file.hpp"
 #include "regions/box_capture.hpp"
+#include "regions/capture_library.hpp"
 #include "regions/capture_region.hpp"
 #include "regions/mechanics/push_simulator.hpp"
 #include "regions/sweep_capture.hpp"
@@ -250,7 +251,8 @@ geometry::SvgDocument DrawCapture(const CaptureArguments& args, const CaptureSet
 
 /// Computes the region of `capture` (a PushGraspCapture or a SweepCapture), writes and prints it.
 template <class Capture>
-int Report(const CaptureArguments& args, const CaptureSetup& setup, const Capture& capture, std::ostream& out) {
+int Report(const CaptureArguments& args, const CaptureSetup& setup, const Capture& capture,
+           const regions::CaptureLibrary& library, std::ostream& out) {
   const auto t0 = std::chrono::steady_clock::now();
   const auto region = capture.Region(args.distance);
   const double milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
@@ -272,6 +274,7 @@ int Report(const CaptureArguments& args, const CaptureSetup& setup, const Captur
       << General(region.region.Measure()) << " m^2 rad, tolerance " << General(region.tolerance * 1e3) << " mm, "
       << Fixed(milliseconds, 1) << " ms\n"
       << (setup.sweep ? "  drawn trajectories kept on the surface: " : "  drawn trajectories captured: ") << captured << " of " << trajectories.size() << "\n";
+  if (const std::string cache = CacheSummary(library); !cache.empty()) out << "  " << cache << "\n";
   PrintWritten(files, out);
   return kExitOk;
 }
@@ -285,7 +288,8 @@ CLI::App* RegisterCapture(CLI::App& app, CaptureArguments& args) {
       "C(a, d) is the set of object poses (hand frame: origin at the palm centre, +y the push direction) that a\n"
       "push of distance d with the hand at aperture a funnels between the fingers, for every parameter in the\n"
       "ranges (an inner bound). Cylinders: exact closed form, certified to --tolerance (milliseconds). Boxes:\n"
-      "traced with the simulator per theta slice (one to three minutes; sweeps: seconds). Example:\n"
+      "traced with the simulator per theta slice (one to three minutes; sweeps: seconds), once: traces are kept\n"
+      "in the cache folder (--cache) and read from there, or from the traces shipped in data/captures. Example:\n"
       "  pushgrasp capture --cylinder 0.033 --aperture 0.16 --distance 0.15 --svg out/capture.svg\n\n"
       "--action sweep gives the sweep capture region instead (paper, Fig. 5c): the poses a sweep of distance d with\n"
       "the outer side of the hand touches and keeps on its surface (sweep frame: +y the sweep direction).\n\n"
@@ -332,33 +336,36 @@ CLI::App* RegisterCapture(CLI::App& app, CaptureArguments& args) {
       ->check(IntegerIn(0, kMaxTrajectories));
   capture->add_option("--json", args.json, "where to write the region and its parameters")->capture_default_str()->type_name("PATH");
   capture->add_option("--svg", args.svg, "where to write the picture")->capture_default_str()->type_name("PATH");
+  RegisterCacheOptions(*capture, args.cache);
   return capture;
 }
 
-int RunCapture(const CaptureArguments& args, std::ostream& out) {
+int RunCapture(const CaptureArguments& args, std::ostream& out, std::ostream& err) {
   CheckOutputPaths({{"--json", args.json}, {"--svg", args.svg}});
   std::optional<CaptureSetup> setup;
-  std::optional<regions::PushGraspCapture> push_grasp;
-  std::optional<regions::SweepCapture> sweep;
+  std::optional<regions::CaptureLibrary> library;
+  const regions::PushGraspCapture* push_grasp = nullptr;
+  const regions::SweepCapture* sweep = nullptr;
   try {
     setup = Setup(args);
+    library.emplace(LibraryOptions(args.cache, setup->options, err));
     if (setup->sweep) {
-      sweep.emplace(setup->shape, setup->hand, args.aperture, setup->ranges, setup->options);
+      sweep = &library->Sweep(setup->shape, setup->hand, args.aperture, setup->ranges);
     } else {
-      push_grasp.emplace(setup->shape, setup->hand, args.aperture, setup->ranges, setup->options);
+      push_grasp = &library->PushGrasp(setup->shape, setup->hand, args.aperture, setup->ranges);
     }
   } catch (const ContractViolation& e) {
     throw UsageError(e.message());  // the argument's problem, without our source location
   } catch (const std::invalid_argument& e) {
     throw UsageError(e.what());
   }
-  return sweep ? Report(args, *setup, *sweep, out) : Report(args, *setup, *push_grasp, out);
+  return sweep ? Report(args, *setup, *sweep, *library, out) : Report(args, *setup, *push_grasp, *library, out);
 }
 
 Command AddCaptureCommand(CLI::App& app) {
   auto args = std::make_shared<CaptureArguments>();
   CLI::App* subcommand = RegisterCapture(app, *args);
-  return {subcommand, [args](std::ostream& out, std::ostream&) { return RunCapture(*args, out); }};
+  return {subcommand, [args](std::ostream& out, std::ostream& err) { return RunCapture(*args, out, err); }};
 }
 
 }  // namespace pushgrasp::apps

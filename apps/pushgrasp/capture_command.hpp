@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "apps/pushgrasp/capture_cache.hpp"
 #include "apps/pushgrasp/output.hpp"
 
 namespace pushgrasp::apps {
@@ -29,14 +30,17 @@ struct CaptureArguments {
   int trajectories = 5;   ///< simulated starts drawn
   std::string json = "out/capture.json";
   std::string svg = "out/capture.svg";
+  CacheArguments cache;  ///< where box traces are kept (capture_cache.hpp)
 };
 
 /// Adds the `capture` subcommand to `app`, parsing into `args` (which must outlive the parse).
 CLI::App* RegisterCapture(CLI::App& app, CaptureArguments& args);
 
-/// Computes the region, simulates the drawn trajectories, writes both files (all-or-nothing,
-/// nothing on bad input) and prints a summary. Returns kExitOk; throws as Command::run says.
-int RunCapture(const CaptureArguments& args, std::ostream& out);
+/// Computes the region (through the capture library: box traces are read from the cache
+/// folders when there, and written to the writable one when traced), simulates the drawn
+/// trajectories, writes both files (all-or-nothing, nothing on bad input) and prints a summary;
+/// cache warnings go to `err`. Returns kExitOk; throws as Command::run says.
+int RunCapture(const CaptureArguments& args, std::ostream& out, std::ostream& err);
 
 /// RegisterCapture and RunCapture as a Command owning its arguments.
 Command AddCaptureCommand(CLI::App& app);

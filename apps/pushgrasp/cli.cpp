@@ -9,6 +9,7 @@
 
 #include "apps/pushgrasp/capture_command.hpp"
 #include "apps/pushgrasp/output.hpp"
+#include "apps/pushgrasp/precompute_command.hpp"
 #include "apps/pushgrasp/regions_command.hpp"
 #include "apps/pushgrasp/robot_command.hpp"
 #include "apps/pushgrasp/simulate_command.hpp"
@@ -26,6 +27,7 @@ constexpr AddCommand kCommands[] = {
     AddSimulateCommand,
     AddCaptureCommand,
     AddRobotCommand,
+    AddPrecomputeCommand,
 };
 
 /// Prints a command-line or output problem the way file diagnostics are printed.
