@@ -146,8 +146,9 @@ std::string CaptureTraceInputs(const ObjectShape& shape, const HandGeometry& han
   } else {
     add({" cylinder=", Number(shape.radius())});
   }
+  // Not the pushing height: traces are planar, so it changes nothing in them.
   add({" hand=", Number(hand.palm_width), ",", Number(hand.finger_radius), ",", Number(hand.finger_length), ",",
-       Number(hand.wrist_length), ",", Number(hand.pushing_height)});
+       Number(hand.wrist_length)});
   if (grasp) add({" aperture=", Number(aperture)});
   add({" profile="});
   for (std::size_t i = 0; i < profile.parts.size(); ++i) {

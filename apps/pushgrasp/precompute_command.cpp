@@ -28,12 +28,6 @@ namespace {
 
 using mechanics::ObjectShape;
 
-// TODO(merge): planner::PushRanges (planner/scene.hpp, per-object friction and c ranges)
-// replaces this stand-in.
-mechanics::PushParameterRanges PushRanges(const planner::SceneObject& object) {
-  return mechanics::PushParameterRanges::Defaults(object.shape);
-}
-
 /// One region to fill: an object, an action, an aperture.
 struct Job {
   const planner::SceneObject* object = nullptr;
@@ -81,7 +75,8 @@ Plan MakePlan(const PrecomputeArguments& args) {
     if (std::find(objects.begin(), objects.end(), &*found) == objects.end()) objects.push_back(&*found);
   }
   if (args.objects.empty()) {
-    for (const planner::SceneObject& o : plan.scene.objects) objects.push_back(&o);
+    for (const planner::SceneObject& o : plan.scene.objects)
+      if (o.movable) objects.push_back(&o);
   }
   std::vector<double> apertures = args.apertures.empty() ? plan.hand.apertures : args.apertures;
   for (const double a : apertures) {
