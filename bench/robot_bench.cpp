@@ -1,5 +1,6 @@
 // Robot benchmarks: inverse kinematics of the shipped arm (random reachable poses), straight
-// Cartesian push paths, and GoTo (OMPL RRT-Connect with the Embree world) into a shelf.
+// Cartesian push paths, self-collision checks of random configurations (against the brute-force
+// oracle), and GoTo (OMPL RRT-Connect with the Embree world) into a shelf.
 //
 // Prints a table; `--json PATH` also writes the results. `--quick` runs a few cases only (the
 // smoke test). `--data DIR` points at the data folder (default: the source tree's).
@@ -19,6 +20,8 @@
 #include "robot/collision_world.hpp"
 #include "robot/inverse_kinematics.hpp"
 #include "robot/motion_planner.hpp"
+#include "robot/self_collision.hpp"
+#include "robot/srdf_loader.hpp"
 #include "robot/trajectory_checks.hpp"
 #include "robot/urdf_loader.hpp"
 
@@ -69,6 +72,9 @@ int main(int argc, char** argv) {
   const std::string data = args.paths.count("--data") ? args.paths.at("--data") : PUSHGRASP_SOURCE_DATA_DIR;
   const std::string folder = data + "/robots/wam";
   RobotModel model = LoadUrdf(folder + "/wam7.urdf", {{{"wam_description", folder}}, {}}).model;
+  const SrdfModel srdf = LoadSrdf(folder + "/wam7.srdf", model);
+  const SelfCollision self_collision(model, srdf.disabled_collisions);
+  const SelfCollision every_pair(model);  // the SRDF's pairs checked too: which pairs always touch
   KinematicChain chain(model, "wam_base", "bhand_grasp_frame");
   Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
   base.translation() = Eigen::Vector3d(0, 0, 0.6);
@@ -104,6 +110,57 @@ int main(int argc, char** argv) {
     push_ms.push_back(1e3 * Seconds(t0));
     push_ok += p.Succeeded();
   }
+
+  // Self-collision: random arm configurations with the hand open (fingers at 0, as GoTo moves
+  // the arm) and with the fingers anywhere in their limits; per-configuration cost of the link
+  // poses, CollidingPairs, IsFree and the oracle; every answer must be the oracle's.
+  struct SelfStats {
+    const char* name;
+    std::vector<double> poses_us, pairs_us, free_us, oracle_us;
+    int colliding = 0;
+  };
+  SelfStats self_stats[2] = {{"hand open", {}, {}, {}, {}}, {"fingers random", {}, {}, {}, {}}};
+  const int self_cases = quick ? 25 : 2500;  // per mode
+  const int oracle_every = quick ? 1 : 10;   // the oracle is slow: on every tenth case
+  int self_mismatches = 0;
+  std::vector<int> pair_hits(every_pair.CheckedPairs().size(), 0);
+  for (int mode = 0; mode < 2; ++mode) {
+    SelfStats& stats = self_stats[mode];
+    Arm hand_arm = arm;
+    for (int c = 0; c < self_cases; ++c) {
+      for (const char* finger : {"bhand_spread", "bhand_finger1_proximal", "bhand_finger2_proximal", "bhand_finger3_proximal"}) {
+        const Joint* joint = arm.model().FindJoint(finger);
+        if (mode == 1) hand_arm.SetOtherJoint(finger, std::uniform_real_distribution<double>(joint->lower, joint->upper)(rng));
+      }
+      const Eigen::VectorXd q = random_q();
+      auto t0 = Clock::now();
+      const std::vector<Eigen::Isometry3d> poses = hand_arm.LinkPoses(q);
+      stats.poses_us.push_back(1e6 * Seconds(t0));
+      t0 = Clock::now();
+      const std::vector<SelfCollision::LinkPair> pairs = self_collision.CollidingPairs(poses);
+      stats.pairs_us.push_back(1e6 * Seconds(t0));
+      t0 = Clock::now();
+      const bool free = self_collision.IsFree(poses);
+      stats.free_us.push_back(1e6 * Seconds(t0));
+      stats.colliding += free ? 0 : 1;
+      self_mismatches += free != pairs.empty();
+      for (const SelfCollision::LinkPair& p : every_pair.CollidingPairs(poses)) {
+        const auto& all = every_pair.CheckedPairs();
+        ++pair_hits[static_cast<std::size_t>(std::find(all.begin(), all.end(), p) - all.begin())];
+      }
+      if (c % oracle_every == 0) {
+        t0 = Clock::now();
+        const std::vector<SelfCollision::LinkPair> oracle = self_collision.CollidingPairsBruteForce(poses);
+        stats.oracle_us.push_back(1e6 * Seconds(t0));
+        self_mismatches += oracle != pairs;
+      }
+    }
+  }
+  auto mean = [](const std::vector<double>& v) {
+    double sum = 0;
+    for (const double x : v) sum += x;
+    return v.empty() ? 0.0 : sum / static_cast<double>(v.size());
+  };
 
   // GoTo into the shelf: from a folded start to hand poses between the cans, found by IK.
   CollisionWorld world;
@@ -146,6 +203,34 @@ int main(int argc, char** argv) {
   std::printf("  IK            %5d poses   solved %5d   median %.3f ms   mean attempts %.2f\n", ik_cases, ik_solved,
               Median(ik_ms), static_cast<double>(ik_attempts) / ik_cases);
   std::printf("  push 20 cm    %5d starts  straight %4d   median %.3f ms\n", push_cases, push_ok, Median(push_ms));
+  std::printf("  self-collision %zu pairs checked, %d configurations per mode, %d mismatches with the oracle\n",
+              self_collision.CheckedPairs().size(), self_cases, self_mismatches);
+  Json self_json = Json::array();
+  for (const SelfStats& st : self_stats) {
+    std::printf("    %-15s colliding %4d   link poses %.2f us   CollidingPairs median %.2f us (mean %.2f)   IsFree "
+                "median %.2f us (mean %.2f)   oracle median %.0f us (%.0fx CollidingPairs)\n",
+                st.name, st.colliding, Median(st.poses_us), Median(st.pairs_us), mean(st.pairs_us), Median(st.free_us),
+                mean(st.free_us), Median(st.oracle_us), Median(st.oracle_us) / std::max(Median(st.pairs_us), 1e-3));
+    self_json.push_back({{"mode", st.name}, {"configurations", self_cases}, {"colliding", st.colliding},
+                         {"link_poses_median_us", Median(st.poses_us)}, {"colliding_pairs_median_us", Median(st.pairs_us)},
+                         {"colliding_pairs_mean_us", mean(st.pairs_us)}, {"is_free_median_us", Median(st.free_us)},
+                         {"is_free_mean_us", mean(st.free_us)}, {"oracle_median_us", Median(st.oracle_us)}});
+  }
+  // Non-adjacent pairs that touch in some sampled configuration; one touching in all of them
+  // belongs in the SRDF (data/robots/README.md, "Self-collision").
+  int always_touching_unlisted = 0;
+  Json touching = Json::array();
+  for (std::size_t k = 0; k < pair_hits.size(); ++k) {
+    if (pair_hits[k] == 0) continue;
+    const SelfCollision::LinkPair& p = every_pair.CheckedPairs()[k];
+    const bool always = pair_hits[k] == 2 * self_cases;
+    const bool listed = std::find(self_collision.CheckedPairs().begin(), self_collision.CheckedPairs().end(), p) ==
+                        self_collision.CheckedPairs().end();
+    always_touching_unlisted += always && !listed;
+    std::printf("      %-40s touching in %5.1f %% of them%s\n", every_pair.Describe(p).c_str(),
+                50.0 * pair_hits[k] / self_cases, always ? (listed ? " (always; disabled in the SRDF)" : " (always!)") : "");
+    touching.push_back({{"pair", every_pair.Describe(p)}, {"fraction", 0.5 * pair_hits[k] / self_cases}});
+  }
   std::printf("  GoTo shelf    %5d goals   solved %5d (%d by RRT-Connect)   median %.1f ms (check step %.1f mm, %.4f rad)\n",
               goal_cases, goto_solved, goto_planned, Median(goto_ms), 1e3 * max_motion, options.resolution);
   if (!json_path.empty()) {
@@ -153,10 +238,16 @@ int main(int argc, char** argv) {
                        {"ik", {{"cases", ik_cases}, {"solved", ik_solved}, {"median_ms", Median(ik_ms)},
                                {"mean_attempts", static_cast<double>(ik_attempts) / ik_cases}}},
                        {"cartesian_push", {{"cases", push_cases}, {"straight", push_ok}, {"median_ms", Median(push_ms)}}},
+                       {"self_collision", {{"pairs_checked", self_collision.CheckedPairs().size()},
+                                           {"mismatches", self_mismatches}, {"modes", self_json}, {"touching_pairs", touching}}},
                        {"goto_shelf", {{"goals", goal_cases}, {"solved_and_free", goto_solved}, {"needed_rrt_connect", goto_planned}, {"median_ms", Median(goto_ms)},
                                        {"check_step_m", max_motion}, {"resolution_rad", options.resolution}}}};
     if (!pushgrasp::bench::WriteJsonAtomically("robot_bench", json_path, json)) return 1;
   }
-  // The smoke test fails if IK stops converging or GoTo stops finding free paths.
-  return ik_solved == ik_cases && goto_solved == goal_cases && goal_cases > 0 ? 0 : 1;
+  // The smoke test fails if IK stops converging, GoTo stops finding free paths, the
+  // self-collision check disagrees with its oracle, or a pair that always touches is checked.
+  return ik_solved == ik_cases && goto_solved == goal_cases && goal_cases > 0 && self_mismatches == 0 &&
+                 always_touching_unlisted == 0
+             ? 0
+             : 1;
 }

@@ -22,12 +22,14 @@ add_library(pushgrasp_robot
   primitive_meshes.cpp   # box, cylinder, sphere collision geometry
   internal/urdf_xml_check.cpp  # the strict XML pass: the accepted URDF subset, every number
   urdf_loader.cpp        # tinyxml2 (located errors) + urdfdom (the model)
+  srdf_loader.cpp        # tinyxml2: MoveIt SRDF, the disabled collision pairs
   kinematics.cpp         # chains, FK, Jacobians
   inverse_kinematics.cpp # damped least squares, Cartesian paths
   arm.cpp                # the arm in the world: link poses, motion bounds
   trajectory_checks.cpp  # dense penetration checks and swept volumes of trajectories
   internal/embree_scene.cpp  # Embree: device with error callback, BVHs over boxes (RAII)
   collision_world.cpp    # the penetration query pipeline
+  self_collision.cpp     # link against link, adjacent and disabled pairs left out
   motion_planner.cpp     # OMPL RRT-Connect (GoTo)
 )
 add_library(pushgrasp::robot ALIAS pushgrasp_robot)

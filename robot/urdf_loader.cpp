@@ -13,6 +13,7 @@
 #include "geometry/errors/contract.hpp"
 #include "geometry/errors/input_file.hpp"
 #include "robot/internal/urdf_xml_check.hpp"
+#include "robot/internal/xml_text.hpp"
 #include "robot/mesh_loader.hpp"
 #include "robot/primitive_meshes.hpp"
 
@@ -23,6 +24,7 @@ namespace fs = std::filesystem;
 namespace {
 
 using internal::UrdfSourceLines;
+using internal::XmlErrorText;
 
 /// Collects problems: errors as diagnostics, warnings as located text.
 class Problems {
@@ -45,24 +47,6 @@ class Problems {
   std::vector<Diagnostic> errors_;
   std::vector<std::string> warnings_;
 };
-
-/// tinyxml2's error as words ("mismatched element (XMLElement name=link)"), without the error
-/// number and line it also prints.
-std::string XmlErrorText(const tinyxml2::XMLDocument& doc) {
-  std::string name = doc.ErrorName();
-  if (name.rfind("XML_ERROR_", 0) == 0) name = name.substr(10);
-  std::transform(name.begin(), name.end(), name.begin(), [](char c) { return c == '_' ? ' ' : std::tolower(c); });
-  const std::string full = doc.ErrorStr() ? doc.ErrorStr() : "";
-  const std::size_t line = full.find("Line number=");
-  const std::size_t detail = line == std::string::npos ? std::string::npos : full.find(": ", line);
-  // tinyxml2 quotes the file's text from the error on, newlines and all: one line, cut short.
-  constexpr std::size_t kMaxDetail = 60;
-  if (detail != std::string::npos && detail + 2 < full.size()) {
-    const std::string quoted = full.substr(detail + 2);
-    name += " (" + Printable(quoted.substr(0, kMaxDetail)) + (quoted.size() > kMaxDetail ? "...)" : ")");
-  }
-  return name;
-}
 
 /// The line of the first '&' outside comments and CDATA that starts no XML entity (&amp;, &lt;,
 /// &gt;, &quot;, &apos;, &#N;, &#xN;), and the reference as written; 0 if there is none.

@@ -65,7 +65,8 @@ pushgrasp_test(regions_property_tests
 pushgrasp_test(robot_unit_tests
   SOURCES unit/robot/urdf_loader_test.cpp unit/robot/kinematics_test.cpp unit/robot/motion_planner_test.cpp
           unit/robot/wam_test.cpp unit/robot/trajectory_test.cpp unit/robot/collision_world_test.cpp
-          unit/robot/urdf_strictness_test.cpp unit/robot/mesh_loader_test.cpp
+          unit/robot/urdf_strictness_test.cpp unit/robot/mesh_loader_test.cpp unit/robot/srdf_loader_test.cpp
+          unit/robot/self_collision_test.cpp
   LIBS pushgrasp::robot)
 target_compile_definitions(robot_unit_tests PRIVATE
   PUSHGRASP_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
@@ -73,7 +74,7 @@ target_compile_definitions(robot_unit_tests PRIVATE
 
 pushgrasp_test(robot_property_tests
   SOURCES property/robot/kinematics_properties.cpp property/robot/collision_properties.cpp
-          property/robot/urdf_collision_properties.cpp
+          property/robot/urdf_collision_properties.cpp property/robot/self_collision_properties.cpp
   LIBS pushgrasp::robot rapidcheck rapidcheck_gtest)
 target_compile_definitions(robot_property_tests PRIVATE PUSHGRASP_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 

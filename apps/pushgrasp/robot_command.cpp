@@ -213,6 +213,10 @@ int RunRobot(const RobotArguments& args, std::ostream& out) {
   out << "tool in base frame: position " << Vector(tool.translation()) << " m, rotation " << Fixed(turn.angle(), 4)
       << " rad about " << Vector(turn.axis()) << "\n";
   out << "hand: " << robot.hand.name << " (" << robot.hand.apertures.size() << " apertures)\n";
+  out << "payload " << General(robot.payload()) << " kg, " << robot.disabled_collisions.size()
+      << " disabled collision pairs"
+      << (robot.description.srdf.empty() ? std::string(" (no SRDF)") : " (SRDF " + robot.description.srdf.string() + ")")
+      << "\n";
   if (scene) out << "in scene '" << scene->name << "': " << penetration_summary << "\n";
   PrintWritten(files, out);
   return kExitOk;

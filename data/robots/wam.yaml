@@ -8,3 +8,5 @@ chain_joints: [wam_j1, wam_j2, wam_j3, wam_j4, wam_j5, wam_j6, wam_j7]   # the a
 packages:                         # package:// names -> folders (the folder name differs on purpose)
   wam_description: wam
 hand: ../hands/barrett.yaml       # the hand's pushing profile (planner/README.md, "Hand description files")
+payload: 4                        # kg the arm may lift (the Barrett WAM's rated payload)
+srdf: wam/wam7.srdf               # MoveIt SRDF: link pairs the self-collision check skips (none needed)

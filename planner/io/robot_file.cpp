@@ -36,7 +36,7 @@ std::string Listed(const std::vector<std::string>& names) {
 /// The fields that later checks refer to (null marks when absent).
 struct Marks {
   YAML::Mark base_link, tool_link, chain_joints;
-  std::optional<Field> urdf, hand;
+  std::optional<Field> urdf, hand, srdf;
 };
 
 RobotDescription Parse(const std::string& text, const std::string& file_name, const std::filesystem::path& folder,
@@ -46,10 +46,11 @@ RobotDescription Parse(const std::string& text, const std::string& file_name, co
   const Field top{"", YAML::Node(), root};
   if (!root.IsMap()) {
     reader.Error(top, "expected a map of robot fields (name, urdf, base_link, tool_link, chain_joints, packages, "
-                      "hand), got " + Describe(root));
+                      "hand, payload, srdf), got " + Describe(root));
     throw InputError(reader.TakeDiagnostics());
   }
-  const MapFields fields(reader, top, {"name", "urdf", "base_link", "tool_link", "chain_joints", "packages", "hand"});
+  const MapFields fields(reader, top,
+                         {"name", "urdf", "base_link", "tool_link", "chain_joints", "packages", "hand", "payload", "srdf"});
   RobotDescription d;
   auto name = [&](const char* key, YAML::Mark* mark) -> std::string {
     const std::optional<Field> f = fields.Required(key);
@@ -65,6 +66,12 @@ RobotDescription Parse(const std::string& text, const std::string& file_name, co
   d.tool_link = name("tool_link", &marks->tool_link);
   if (!urdf.empty()) d.urdf = folder / urdf;
   if (!hand.empty()) d.hand = folder / hand;
+  if (const std::optional<Field> payload = fields.Required("payload")) {
+    d.payload = reader.ReadNumberIn(*payload, yaml::Range{0, kMaxPayload, "kg"}).value_or(0);
+  }
+  if ((marks->srdf = fields.Optional("srdf"))) {
+    if (const auto srdf = reader.ReadName(*marks->srdf)) d.srdf = folder / *srdf;
+  }
   if (const std::optional<Field> joints = fields.Required("chain_joints")) {
     marks->chain_joints = yaml::MarkOf(*joints);
     if (!joints->value.IsSequence() || joints->value.size() == 0) {
@@ -126,6 +133,14 @@ LoadedRobot LoadRobot(const std::string& path) {
                                          description.tool_link + "' moves " + Listed(chain->JointNames()) +
                                          ", the file says " + Listed(description.chain_joints));
   }
+  std::vector<robot::DisabledCollision> disabled;
+  if (urdf && !description.srdf.empty()) {
+    try {
+      disabled = robot::LoadSrdf(description.srdf, urdf->model).disabled_collisions;
+    } catch (const InputError& e) {
+      reader.ReferencedFileFailed(*marks.srdf, description.srdf.string(), "SRDF file", e, follow);
+    }
+  }
   std::optional<mechanics::HandGeometry> hand;
   try {
     hand = LoadHand(description.hand.string());
@@ -137,7 +152,7 @@ LoadedRobot LoadRobot(const std::string& path) {
   if (!diagnostics.empty()) throw InputError(std::move(diagnostics));
   if (!urdf || !chain || !hand) throw std::logic_error("LoadRobot: '" + path + "' lost a value without a diagnostic");
   return {std::move(description), std::move(urdf->model), std::move(*chain), std::move(*hand),
-          std::move(urdf->warnings)};
+          std::move(urdf->warnings), std::move(disabled)};
 }
 
 }  // namespace pushgrasp::planner

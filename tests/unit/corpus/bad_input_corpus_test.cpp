@@ -19,6 +19,7 @@
 #include "planner/io/robot_file.hpp"
 #include "planner/io/scene_file.hpp"
 #include "planner/io/simulation_file.hpp"
+#include "robot/srdf_loader.hpp"
 #include "robot/urdf_loader.hpp"
 
 namespace pushgrasp {
@@ -66,11 +67,21 @@ class WorkingDirectory {
   fs::path previous_;
 };
 
+/// The shipped WAM's model: SRDF cases are checked against its links.
+const robot::RobotModel& Wam() {
+  static const robot::RobotModel model = [] {
+    const fs::path wam = fs::path(PUSHGRASP_SOURCE_DATA_DIR) / "robots" / "wam";
+    return robot::LoadUrdf(wam / "wam7.urdf", {{{"wam_description", wam}}, {}}).model;
+  }();
+  return model;
+}
+
 /// The loader each file folder is read with; it must throw InputError.
 using Loader = std::function<void(const std::string& file)>;
 const std::map<std::string, std::pair<std::string, Loader>>& FileLoaders() {
   static const std::map<std::string, std::pair<std::string, Loader>> loaders = {
       {"urdf", {".urdf", [](const std::string& f) { robot::LoadUrdf(f); }}},
+      {"srdf", {".srdf", [](const std::string& f) { robot::LoadSrdf(f, Wam()); }}},
       {"scene", {".yaml", [](const std::string& f) { planner::LoadScene(f); }}},
       {"hand", {".yaml", [](const std::string& f) { planner::LoadHand(f); }}},
       {"robot", {".yaml", [](const std::string& f) { planner::LoadRobot(f); }}},

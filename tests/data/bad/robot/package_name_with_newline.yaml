@@ -7,3 +7,4 @@ packages:
   wam_description: ../../../../data/robots/wam
   "wam\ndescription": [17]
 hand: ../../../../data/hands/barrett.yaml
+payload: 4

@@ -7,3 +7,4 @@ chain_joints: [wam_j1, wam_j2, wam_j3, wam_j4, wam_j5, wam_j6, wam_j7]
 packages:
   wam_description: ../../../../data/robots/wam
 hand: ../../../../data/hands/barrett.yaml
+payload: 4

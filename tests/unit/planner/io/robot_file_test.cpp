@@ -1,6 +1,7 @@
-// Robot description files: the shipped robot loads (URDF, chain, hand), and each bad input is
-// reported where it is: in the description file (typos, a chain that does not exist, chain
-// joints that differ from the URDF's), or in the URDF it names.
+// Robot description files: the shipped robot loads (URDF, chain, hand, payload, SRDF), and each
+// bad input is reported where it is: in the description file (typos, a chain that does not
+// exist, chain joints that differ from the URDF's, a payload out of range), or in the URDF or
+// SRDF it names.
 
 #include "planner/io/robot_file.hpp"
 
@@ -33,7 +34,9 @@ std::string Base() {
          "chain_joints: [wam_j1, wam_j2, wam_j3, wam_j4, wam_j5, wam_j6, wam_j7]\n"  // 5
          "packages:\n"                                                             // 6
          "  wam_description: " + (kRobots / "wam").string() + "\n"                 // 7
-         "hand: " + (kRobots / "../hands/barrett.yaml").string() + "\n";           // 8
+         "hand: " + (kRobots / "../hands/barrett.yaml").string() + "\n"            // 8
+         "payload: 4\n"                                                            // 9
+         "srdf: " + (kRobots / "wam/wam7.srdf").string() + "\n";                   // 10
 }
 
 class RobotFileTest : public ::testing::Test {
@@ -69,6 +72,51 @@ TEST_F(RobotFileTest, TheShippedRobotLoadsWithItsChainAndHand) {
   EXPECT_EQ(robot.hand.apertures.size(), 9u);
   EXPECT_EQ(robot.model.links.size(), 16u);
   EXPECT_EQ(robot.warnings.size(), 1u);  // the missing visual mesh, on purpose
+  EXPECT_EQ(robot.payload(), 4.0);
+  EXPECT_EQ(robot.description.srdf, kRobots / "wam/wam7.srdf");
+  EXPECT_TRUE(robot.disabled_collisions.empty());  // data/robots/README.md: none are needed
+}
+
+TEST_F(RobotFileTest, TheSrdfIsOptionalAndItsPairsAreLoaded) {
+  const std::string srdf = (kRobots / "wam/wam7.srdf").string();
+  const std::string no_srdf = Edited("srdf: " + srdf + "\n", "");
+  std::ofstream(Path()) << no_srdf;
+  EXPECT_TRUE(LoadRobot(Path()).description.srdf.empty());
+  std::ofstream(dir_ / "pairs.srdf") << "<robot name=\"wam7\">\n"
+                                        "  <disable_collisions link1=\"wam_base\" link2=\"wam_link2\" reason=\"Never\"/>\n"
+                                        "</robot>\n";
+  std::ofstream(Path()) << Edited(srdf, "pairs.srdf");
+  const LoadedRobot robot = LoadRobot(Path());
+  ASSERT_EQ(robot.disabled_collisions.size(), 1u);
+  EXPECT_EQ(robot.disabled_collisions[0].link1, "wam_base");
+  EXPECT_EQ(robot.disabled_collisions[0].link2, "wam_link2");
+  EXPECT_EQ(robot.disabled_collisions[0].reason, "Never");
+}
+
+TEST_F(RobotFileTest, PayloadIsRequiredAndRangeChecked) {
+  EXPECT_EQ(Errors(Edited("payload: 4\n", "")), "robot.yaml:1:1: error: missing field 'payload'\n");
+  EXPECT_EQ(Errors(Edited("payload: 4", "payload: 200")), "robot.yaml:9:10: error: payload: must be in [0, 100] kg, got 200\n");
+  EXPECT_EQ(Errors(Edited("payload: 4", "payload: -1")), "robot.yaml:9:10: error: payload: must be in [0, 100] kg, got -1\n");
+  EXPECT_EQ(Errors(Edited("payload: 4", "payload: heavy")),
+            "robot.yaml:9:10: error: payload: expected a number, got 'heavy'\n");
+  std::ofstream(Path()) << Edited("payload: 4", "payload: 0");
+  EXPECT_EQ(LoadRobot(Path()).payload(), 0.0);
+}
+
+TEST_F(RobotFileTest, SrdfProblemsAreReportedAtTheFieldAndInTheSrdf) {
+  const std::string srdf = (kRobots / "wam/wam7.srdf").string();
+  EXPECT_EQ(Errors(Edited(srdf, "absent.srdf")), "robot.yaml:10:7: error: srdf: '" + (dir_ / "absent.srdf").string() +
+                                                    "': cannot open the SRDF file: No such file or directory\n");
+  const testing::Fifo fifo((dir_ / "fifo").string());
+  EXPECT_EQ(Errors(Edited(srdf, fifo.path())),
+            "robot.yaml:10:7: error: srdf: '" + fifo.path() + "': cannot read the SRDF file: it is a FIFO\n");
+  const std::string bad = (dir_ / "bad.srdf").string();
+  std::ofstream(bad) << "<robot name=\"wam7\">\n  <disable_collisions link1=\"wam_base\" link2=\"wam_lnk2\"/>\n</robot>\n";
+  EXPECT_EQ(Errors(Edited(srdf, bad)),
+            "robot.yaml:10:7: error: srdf: cannot load the SRDF file '" + bad + "' (its diagnostics follow this file's)\n" +
+                bad + ":2: error: <disable_collisions>: link2: link 'wam_lnk2' is not in the URDF's robot 'wam7' (did you "
+                      "mean 'wam_link2'?)\n");
+  EXPECT_EQ(Errors(Edited("srdf: " + srdf, "srdf: [a]")), "robot.yaml:10:7: error: srdf: expected a non-empty name, got a sequence\n");
 }
 
 TEST_F(RobotFileTest, EachBadInputIsReportedWhereItIs) {
