@@ -11,7 +11,7 @@
 /// provably cannot meet, with bounds widened far beyond rounding), and the final decision on
 /// every surviving pair is made by the same exact narrow phase on the same double coordinates
 /// (link vertices are posed as X_WL * p_L, the arithmetic of TriangleMesh::Transformed).
-/// Robot self-collision is not checked here.
+/// Robot self-collision is not checked here: robot/self_collision.hpp checks it.
 ///
 /// How a query runs, per link L at pose X_WL:
 ///  1. The link's world box (its link-frame box posed with |R| and widened) against each body's
