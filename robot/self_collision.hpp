@@ -21,15 +21,18 @@
 ///
 /// How a query runs, per checked pair (a, b):
 ///  1. The links' world boxes (link-frame boxes posed with |R|, widened by 1e-7 of the scale)
-///     must overlap; most pairs end here, without posing a vertex.
+///     must overlap, and then the oriented boxes must not be separated by any of their 15 axes
+///     (projections compared in the world, widened likewise); most pairs end here, without
+///     posing a vertex.
 ///  2. The links' vertices are posed (once per query and link), and their exact boxes, and
 ///     each triangle's, computed from the posed vertices. Q = (box a) ∩ (box b); the triangles of
 ///     each link whose boxes meet Q are the candidates, and candidate pairs whose boxes meet go to
 ///     TrianglesIntersect. The first hit decides the pair.
 ///  3. No triangle meets: containment, by the component representatives of each link inside the
 ///     other's box and solid (PointInSolid).
-/// Cost, for the shipped WAM (12 links with geometry, 52 checked pairs): see robot/README.md
-/// (bench/robot_bench.cpp measures it against the oracle).
+/// Cost, for the shipped WAM (12 links with geometry, 55 checked pairs): 1.1 us median per
+/// configuration with the hand open, ~16,000x faster than the oracle; 49 us when fingers
+/// interpenetrate (robot/README.md; bench/robot_bench.cpp measures it).
 
 #include <Eigen/Geometry>
 #include <memory>
