@@ -136,7 +136,9 @@ TEST_F(PrecomputeCommandTest, UnwritableCacheIsAnOutputError) {
 }
 
 TEST_F(PrecomputeCommandTest, CaptureReadsTheShippedTracesWithAnEmptyCache) {
+  // The juice box of data/scenes/tabletop.yaml, with that scene's friction range.
   const std::vector<std::string> args = {"capture", "--box", "0.10", "0.06", "--aperture", "0.16", "--distance", "0.1",
+                                         "--mu", "0.1", "0.6",
                                          "--hand", (DataDir() / "hands" / "barrett.yaml").string(), "--cache",
                                          Cache().string(), "--json", (dir_ / "c.json").string(), "--svg",
                                          (dir_ / "c.svg").string(), "--trajectories", "0"};

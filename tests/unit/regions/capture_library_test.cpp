@@ -517,9 +517,16 @@ const fs::path kShipped = fs::path(PUSHGRASP_SOURCE_DATA_DIR) / "captures";
 /// What the shipped data holds at least: the juice box of data/scenes/tabletop.yaml.
 const ObjectShape kJuiceBox = ObjectShape::Box(0.10, 0.06, 0.20);
 constexpr double kShippedAperture = 0.16;
+/// Its ranges there: the scene's friction [0.1, 0.6] (options.mu), the shape's default c.
+PushParameterRanges ShippedRanges() {
+  PushParameterRanges ranges = PushParameterRanges::Defaults(kJuiceBox);
+  ranges.mu_lo = 0.1;
+  ranges.mu_hi = 0.6;
+  return ranges;
+}
 
 std::string ShippedInputs(PushAction action) {
-  return CaptureTraceInputs(kJuiceBox, Hand(), kShippedAperture, PushParameterRanges::Defaults(kJuiceBox),
+  return CaptureTraceInputs(kJuiceBox, Hand(), kShippedAperture, ShippedRanges(),
                             BoxCaptureOptions{}, action);
 }
 
@@ -546,7 +553,7 @@ TEST(ShippedCapturesTest, AShippedSliceEqualsAFreshTrace) {
     EXPECT_EQ(shipped->model, kCaptureModelVersion) << "stale: run scripts/precompute_captures.sh";
     EXPECT_EQ(shipped->inputs, ShippedInputs(action));
     EXPECT_EQ(path.filename(), TraceFileName(shipped->inputs, shipped->trace.theta).filename());
-    const BoxCapture capture(kJuiceBox, Hand(), kShippedAperture, PushParameterRanges::Defaults(kJuiceBox), {},
+    const BoxCapture capture(kJuiceBox, Hand(), kShippedAperture, ShippedRanges(), {},
                              action);
     const CaptureTrace fresh = capture.Trace(shipped->trace.theta);
     EXPECT_EQ(fresh.x, shipped->trace.x);
@@ -561,7 +568,7 @@ TEST(ShippedCapturesTest, AFreshLibraryReadsEveryShippedSliceWithoutSimulating) 
   options.cache_dir = cache.path();
   options.read_only_dirs = {kShipped};
   CaptureLibrary library(options);
-  const PushParameterRanges ranges = PushParameterRanges::Defaults(kJuiceBox);
+  const PushParameterRanges ranges = ShippedRanges();
   const PushGraspCapture& grasp = library.PushGrasp(kJuiceBox, Hand(), kShippedAperture, ranges);
   EXPECT_FALSE(grasp.Region(0.1).region.IsEmpty());
   EXPECT_EQ(grasp.Simulations(), 0);
