@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 #include <string>
 #include <string_view>
 #include <system_error>
@@ -71,19 +72,26 @@ struct BenchArguments {
   std::string json_path;   ///< --json PATH, or empty
   /// Each of the benchmark's own PATH options that was given, by option ("--hand" -> path).
   std::map<std::string, std::string> paths;
+  /// Each of the benchmark's own flags (options without a value) that was given.
+  std::set<std::string> flags;
 };
 
-/// Parses --quick, --json PATH and the PATH options in `path_options` (e.g. {"--hand"}).
-/// Reports every problem as "PROGRAM: error: ...", then a usage line, and returns false.
+/// Parses --quick, --json PATH, the PATH options in `path_options` (e.g. {"--hand"}) and the
+/// flags in `flag_options`. Reports every problem as "PROGRAM: error: ...", then a usage line,
+/// and returns false.
 inline bool ParseBenchArguments(const std::string& program, int argc, char** argv,
-                                const std::vector<std::string>& path_options, BenchArguments* out) {
+                                const std::vector<std::string>& path_options, BenchArguments* out,
+                                const std::vector<std::string>& flag_options = {}) {
   bool ok = true;
   for (int i = 1; i < argc; ++i) {
     const std::string_view arg = argv[i];
     bool takes_path = arg == "--json";
     for (const std::string& option : path_options) takes_path = takes_path || arg == option;
+    const bool is_flag = std::find(flag_options.begin(), flag_options.end(), arg) != flag_options.end();
     if (arg == "--quick") {
       out->quick = true;
+    } else if (is_flag) {
+      out->flags.insert(std::string(arg));
     } else if (takes_path) {
       if (i + 1 < argc) {
         const std::string path = argv[++i];
@@ -104,6 +112,7 @@ inline bool ParseBenchArguments(const std::string& program, int argc, char** arg
   if (!ok) {
     std::string usage = "usage: " + program + " [--quick] [--json PATH]";
     for (const std::string& option : path_options) usage += " [" + option + " PATH]";
+    for (const std::string& option : flag_options) usage += " [" + option + "]";
     std::fprintf(stderr, "%s\n", usage.c_str());
   }
   return ok;

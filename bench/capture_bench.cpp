@@ -21,17 +21,22 @@
 #include <utility>
 #include <vector>
 
+#include <sys/resource.h>
+#include <tbb/parallel_for.h>
+
 #include <nlohmann/json.hpp>
 
 #include "bench/bench_io.hpp"
 #include "geometry/polygon_set.hpp"
 #include "planner/io/hand_file.hpp"
+#include "regions/box_capture.hpp"
 #include "regions/capture_region.hpp"
 #include "regions/mechanics/hand_profile.hpp"
 #include "regions/mechanics/object_shape.hpp"
 #include "regions/mechanics/parameter_ranges.hpp"
 #include "regions/mechanics/push_simulator.hpp"
 #include "regions/sliced_region.hpp"
+#include "regions/sweep_capture.hpp"
 
 namespace {
 
@@ -52,7 +57,10 @@ using pushgrasp::mechanics::RoundedPolygon;
 using pushgrasp::mechanics::SimulatedPose;
 using pushgrasp::mechanics::SimulatePush;
 using pushgrasp::mechanics::SimulationOptions;
+using pushgrasp::regions::BoxCaptureOptions;
+using pushgrasp::regions::CaptureOptions;
 using pushgrasp::regions::Slice;
+using pushgrasp::regions::SweepCapture;
 using pushgrasp::regions::SlicedRegion;
 using pushgrasp::regions::ThetaInterval;
 using Clock = std::chrono::steady_clock;
@@ -82,6 +90,11 @@ struct RunConfig {
   std::vector<double> box_apertures = {0.16, 0.20, 0.24};
   std::vector<GridPlan> grids = {{5e-3, 0}, {1e-3, 500}};
   bool full_region = true;  // boxes: also time a fresh Region(d) on every slice (a minute each)
+  bool grids_and_cases = true;  // false with --cold-only
+  // The cold box: push-grasp regions at these apertures (the hand's, when empty) plus the sweep
+  // region, on these slices of the 36 (all when empty); --quick: one aperture and one slice.
+  std::vector<double> cold_apertures;
+  std::vector<int> cold_slices;
   int our_samples = 1000;
   double min_seconds = 0.2;
   int min_repetitions = 5;
@@ -409,6 +422,136 @@ std::string Ratio(double value) {
   return buffer;
 }
 
+/// User plus system CPU time of the process so far (s).
+double CpuSeconds() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
+         static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec) * 1e-6;
+}
+
+/// One way of computing the cold box's regions, timed.
+struct ColdRun {
+  std::string method;
+  double wall_s = 0, cpu_s = 0;
+  long long simulations = 0;     // BoxCapture's count: an upper bound (a failing line stops early)
+  std::vector<double> areas;     // per (region, slice), in the order of ColdBox's loops
+  std::size_t regions = 0;
+};
+
+/// The cold box: the push-grasp regions of the juice box (0.10 x 0.06 x 0.20 m, default ranges)
+/// at every aperture of the hand and its sweep region at the first aperture, for push distance
+/// kPushDistance on every default slice, from fresh capture objects (no trace cached).
+/// "serial": the regions one after another, each Region(d) slice after slice, each lateral
+/// sample's orientations one after another (the method before parallel_orientations; only the
+/// lateral samples of a trace run in parallel). "parallel": every (region, slice) pair a TBB task
+/// on the same fresh objects, each lateral sample's orientation grid in parallel too. Both give
+/// the same traces, hence the same areas (checked).
+ColdRun RunColdBox(const HandGeometry& hand, const RunConfig& config, bool parallel) {
+  const ObjectShape box = ObjectShape::Box(0.10, 0.06, 0.20);
+  const PushParameterRanges ranges = PushParameterRanges::Defaults(box);
+  auto box_options = std::make_shared<BoxCaptureOptions>();
+  box_options->parallel_orientations = parallel;
+  CaptureOptions options;
+  options.box = box_options;
+  const std::vector<double> apertures = config.cold_apertures.empty() ? hand.apertures : config.cold_apertures;
+  const std::vector<ThetaInterval> all = pushgrasp::regions::UniformSlicing(options.slices, false);
+  std::vector<int> slices = config.cold_slices;
+  if (slices.empty()) {
+    for (int i = 0; i < static_cast<int>(all.size()); ++i) slices.push_back(i);
+  }
+  ColdRun run;
+  run.method = parallel ? "parallel" : "serial";
+  const double cpu_start = CpuSeconds();
+  const Clock::time_point start = Clock::now();
+  std::vector<PushGraspCapture> grasps;
+  for (const double a : apertures) {
+    // An aperture the box cannot pass (0.08 m for the 6 cm side and 1.2 cm fingers) has no region.
+    if (std::min(box.size_x(), box.size_y()) < a - 2 * hand.finger_radius) grasps.emplace_back(box, hand, a, ranges, options);
+  }
+  const SweepCapture sweep(box, hand, apertures.front(), ranges, options);
+  const std::size_t regions = grasps.size() + 1, n = slices.size();
+  run.areas.assign(regions * n, 0);
+  run.regions = regions;
+  auto region_slice = [&](std::size_t k) {
+    const std::size_t r = k / n;
+    const ThetaInterval& t = all[static_cast<std::size_t>(slices[k % n])];
+    const ThetaInterval middle{(t.lo + t.hi) / 2 - 1e-6, (t.lo + t.hi) / 2 + 1e-6};
+    const auto slice_area = [](const auto& region) {
+      double area = 0;
+      for (const Slice& s : region.region.Untyped().slices()) area += s.xy.Area();
+      return area;
+    };
+    run.areas[k] = r < grasps.size() ? slice_area(grasps[r].RegionOver(kPushDistance, middle))
+                                     : slice_area(sweep.RegionOver(kPushDistance, middle));
+  };
+  if (parallel) {
+    tbb::parallel_for(std::size_t{0}, regions * n, region_slice);
+  } else {
+    for (std::size_t k = 0; k < regions * n; ++k) region_slice(k);
+  }
+  run.wall_s = ElapsedSeconds(start);
+  run.cpu_s = CpuSeconds() - cpu_start;
+  for (const PushGraspCapture& g : grasps) run.simulations += g.Simulations();
+  run.simulations += sweep.Simulations();
+  std::fprintf(stderr, "capture_bench: cold box (%zu apertures + sweep, %zu slices), %s: %.1f s wall, %.1f s CPU\n",
+               grasps.size(), n, run.method.c_str(), run.wall_s, run.cpu_s);
+  return run;
+}
+
+struct ColdReport {
+  std::vector<double> apertures;
+  int slices = 0;
+  std::vector<ColdRun> runs;  // serial, then parallel
+  std::size_t regions = 0;    // push-grasp apertures the box passes, plus the sweep
+  bool same_regions = false;
+  bool full = false;  // the goal set: every aperture of the hand and every slice
+};
+
+ColdReport RunColdComparison(const HandGeometry& hand, const RunConfig& config) {
+  ColdReport report;
+  report.apertures = config.cold_apertures.empty() ? hand.apertures : config.cold_apertures;
+  report.slices = config.cold_slices.empty() ? CaptureOptions{}.slices : static_cast<int>(config.cold_slices.size());
+  report.runs.push_back(RunColdBox(hand, config, false));
+  report.runs.push_back(RunColdBox(hand, config, true));
+  report.regions = report.runs.back().regions;
+  report.same_regions = report.runs[0].areas == report.runs[1].areas;
+  report.full = config.cold_apertures.empty() && config.cold_slices.empty();
+  return report;
+}
+
+void PrintCold(const ColdReport& cold) {
+  std::printf("\ncold box 0.10 x 0.06 x 0.20: %zu push-grasp apertures (of %zu; the others do not pass the box) + the "
+              "sweep, %d slices each, fresh objects, d = %.2f m (%u hardware threads)\n",
+              cold.regions - 1, cold.apertures.size(), cold.slices, kPushDistance, std::thread::hardware_concurrency());
+  std::printf("%-10s %9s %9s %9s %12s %13s\n", "method", "wall s", "CPU s", "CPU/wall", "sims", "per region");
+  for (const ColdRun& r : cold.runs) {
+    std::printf("%-10s %9.1f %9.1f %9.2f %12lld %11.1f s\n", r.method.c_str(), r.wall_s, r.cpu_s,
+                r.cpu_s / r.wall_s, r.simulations, r.wall_s / static_cast<double>(cold.regions));
+  }
+  const ColdRun &old_run = cold.runs.front(), &new_run = cold.runs.back();
+  std::printf("serial/parallel: wall %sx, CPU %sx; regions %s; goal (9 apertures + sweep, 36 slices) < 60 s wall: %s\n",
+              Ratio(old_run.wall_s / new_run.wall_s).c_str(), Ratio(old_run.cpu_s / new_run.cpu_s).c_str(),
+              cold.same_regions ? "identical" : "DIFFER",
+              cold.full ? (new_run.wall_s < 60 ? "met" : "MISSED") : "not measured (a reduced set)");
+}
+
+Json ColdJson(const ColdReport& cold) {
+  Json runs = Json::array();
+  for (const ColdRun& r : cold.runs) {
+    runs.push_back({{"method", r.method}, {"wall_s", r.wall_s}, {"cpu_s", r.cpu_s}, {"simulations", r.simulations}});
+  }
+  return {{"apertures", cold.apertures},
+          {"regions", cold.regions},
+          {"slices", cold.slices},
+          {"push_distance_m", kPushDistance},
+          {"runs", runs},
+          {"identical_regions", cold.same_regions},
+          {"ratio_wall_serial_over_parallel", cold.runs.front().wall_s / cold.runs.back().wall_s},
+          {"goal_under_60s_wall_met", cold.full ? Json(cold.runs.back().wall_s < 60) : Json()}};
+}
+
+
 std::string Count(int count, int total) { return std::to_string(count) + "/" + std::to_string(total); }
 
 void PrintTables(const RunConfig& config, const HandGeometry& hand, const std::vector<CaseReport>& cases,
@@ -605,7 +748,9 @@ bool WriteJsonAtomically(const std::string& path, const Json& json) {
 /// false if there was one.
 bool ParseArguments(int argc, char** argv, RunConfig& config) {
   pushgrasp::bench::BenchArguments args;
-  const bool ok = pushgrasp::bench::ParseBenchArguments("capture_bench", argc, argv, {"--hand"}, &args);
+  const bool ok =
+      pushgrasp::bench::ParseBenchArguments("capture_bench", argc, argv, {"--hand"}, &args, {"--cold-only"});
+  config.grids_and_cases = args.flags.count("--cold-only") == 0;
   config.quick = args.quick;
   config.json_path = args.json_path;
   if (args.paths.count("--hand")) config.hand_path = args.paths.at("--hand");
@@ -617,6 +762,8 @@ bool ParseArguments(int argc, char** argv, RunConfig& config) {
     config.our_samples = 50;
     config.min_seconds = 0.02;
     config.min_repetitions = 3;
+    config.cold_apertures = {0.20};
+    config.cold_slices = {0};
   }
   return ok;
 }
@@ -633,13 +780,23 @@ int main(int argc, char** argv) {
     const ObjectShape box = ObjectShape::Box(0.10, 0.06, 0.20);
     std::mt19937_64 rng(kSeed);
     std::vector<CaseReport> cases;
-    for (const double a : config.can_apertures) cases.push_back(RunCase(Setup(can, hand, a), config, rng));
-    for (const double a : config.box_apertures) cases.push_back(RunCase(Setup(box, hand, a), config, rng));
+    if (config.grids_and_cases) {
+      for (const double a : config.can_apertures) cases.push_back(RunCase(Setup(can, hand, a), config, rng));
+      for (const double a : config.box_apertures) cases.push_back(RunCase(Setup(box, hand, a), config, rng));
+    }
+    const ColdReport cold = RunColdComparison(hand, config);
 
     const double run_seconds = ElapsedSeconds(start);
-    PrintTables(config, hand, cases, run_seconds);
-    if (!config.json_path.empty() &&
-        !WriteJsonAtomically(config.json_path, ResultsJson(config, hand, cases, run_seconds))) {
+    if (config.grids_and_cases) PrintTables(config, hand, cases, run_seconds);
+    PrintCold(cold);
+    if (!config.json_path.empty()) {
+      Json json = config.grids_and_cases ? ResultsJson(config, hand, cases, run_seconds) : Json::object();
+      json["cold_box"] = ColdJson(cold);
+      if (!WriteJsonAtomically(config.json_path, json)) return 1;
+    }
+    // The two schedules must trace the same regions (the smoke run checks it).
+    if (!cold.same_regions) {
+      std::fprintf(stderr, "capture_bench: error: the serial and parallel cold-box regions differ\n");
       return 1;
     }
   } catch (const std::exception& e) {

@@ -9,6 +9,7 @@
 
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_invoke.h>
+#include <tbb/task_group.h>
 
 #include "geometry/errors/contract.hpp"
 
@@ -169,11 +170,46 @@ BoxCapture::SliceLine BoxCapture::WorstOverSlice(double x, const ThetaInterval& 
   // samples differ by more than the y tolerance (a steep stretch next to the minimum, where a
   // kink of T can hide: the counterexample search found 0.1-0.4 mm dips there), down to the
   // theta resolution.
+  //
+  // A uniform grid at theta_step comes first: T jumps where the contact sequence changes, and a
+  // dip narrower than the grid could hide between samples that agree. Its capture lines are
+  // independent, so they are simulated in parallel (options_.parallel_orientations); the cells
+  // are then bisected left to right exactly as a serial run does, the grid values taken in the
+  // order that run would simulate them (`lowest` sees them in that order), so the result is
+  // the same either way.
+  const int cells = std::max(1, static_cast<int>(std::ceil(theta.Width() / options_.theta_step - 1e-9)));
+  auto grid_theta = [&](int k) { return k == 0 ? theta.lo : theta.lo + theta.Width() * k / cells; };
+  std::vector<double> grid;
   SliceLine result;
+  if (options_.parallel_orientations) {
+    // An uncaptured grid line makes the whole sample uncaptured (the serial run reaches it or
+    // stops earlier): the other lines are then cancelled, and the count stays the upper bound.
+    grid.assign(static_cast<std::size_t>(cells) + 1, INFINITY);
+    tbb::task_group_context context;
+    tbb::parallel_for(
+        0, cells + 1,
+        [&](int k) {
+          const double t = CaptureLine(x, grid_theta(k));
+          grid[static_cast<std::size_t>(k)] = t;
+          if (t == kNever) context.cancel_group_execution();
+        },
+        context);
+    result.lines = cells + 1;
+    if (context.is_group_execution_cancelled()) {
+      result.top = kNever;
+      return result;
+    }
+  }
   double lowest = INFINITY;
   auto at = [&](double theta_k) {
     ++result.lines;
     const double t = CaptureLine(x, theta_k);
+    lowest = std::min(lowest, t);
+    return t;
+  };
+  auto at_grid = [&](int k) {
+    if (grid.empty()) return at(grid_theta(k));
+    const double t = grid[static_cast<std::size_t>(k)];
     lowest = std::min(lowest, t);
     return t;
   };
@@ -191,13 +227,10 @@ BoxCapture::SliceLine BoxCapture::WorstOverSlice(double x, const ThetaInterval& 
     }
     return std::min(worst_between(lo, mid, t_lo, t_mid), worst_between(mid, hi, t_mid, t_hi));
   };
-  // A uniform grid at theta_step first: T jumps where the contact sequence changes, and a dip
-  // narrower than the grid could hide between samples that agree.
-  const int cells = std::max(1, static_cast<int>(std::ceil(theta.Width() / options_.theta_step - 1e-9)));
-  double worst = INFINITY, previous = at(theta.lo);
+  double worst = INFINITY, previous = at_grid(0);
   for (int k = 1; k <= cells && worst > kNever; ++k) {
-    const double lo = theta.lo + theta.Width() * (k - 1) / cells, hi = theta.lo + theta.Width() * k / cells;
-    const double next = previous == kNever ? kNever : at(hi);
+    const double lo = grid_theta(k - 1), hi = grid_theta(k);
+    const double next = previous == kNever ? kNever : at_grid(k);
     worst = std::min(worst, worst_between(lo, hi, previous, next));
     previous = next;
   }

@@ -36,9 +36,17 @@
 /// and the counterexample search simulates poses within millimetres of the boundary at
 /// orientations between the traced ones (box_counterexample_test.cpp).
 ///
-/// Cost: nearly all of it is simulation, about 40 orientations x 4 extremes per lateral sample
-/// and 100 to 300 lateral samples per 10 degree slice, 0.1 to 0.5 ms each; lateral samples run
-/// in parallel.
+/// Cost: nearly all of it is simulation, about 46 orientations x 4 extremes per lateral sample
+/// and 100 to 440 lateral samples per 10 degree slice (a=0.16 m: 12,900 to 78,600 simulations per
+/// slice, 375,000 per aperture), 0.1 to 0.5 ms each. Measured on the juice box: 99.8% of the
+/// simulations are of captured lines, which must all run to capture (an early exit on a failing
+/// extreme or orientation saves nothing), at 120 to 200 adaptive steps each (the midpoint rule at
+/// step_error 1e-8; 1e-7 would take 1.7x fewer steps but moves 1.3% of capture travels by more
+/// than the 0.1 mm simulation margin against fixed 0.1 mm steps, so it is not used). Lateral
+/// samples run in parallel, and so do the capture lines of each lateral sample's uniform theta
+/// grid (BoxCaptureOptions::parallel_orientations; its bisection then runs as a serial one would,
+/// on the same values in the same order, so the trace is identical: deterministic for any thread
+/// count and either setting).
 
 #include <atomic>
 #include <map>
@@ -79,6 +87,11 @@ struct BoxCaptureOptions {
   /// (nullopt): the bounding radius times half theta_step, twice the farthest a footprint point
   /// moves between a pose and its nearest traced orientation (samples are theta_step / 2 apart).
   std::optional<double> theta_margin;
+  /// Simulate each lateral sample's uniform theta grid in parallel (TBB) before its bisection;
+  /// false: one after another, stopping at the first uncaptured line. The trace is the same
+  /// either way (the bisection sees the grid values in the serial order), so this is not part
+  /// of what a trace depends on.
+  bool parallel_orientations = true;
 };
 
 /// T(x) on one slice at its x samples (increasing x); -infinity where some theta sample and
@@ -105,8 +118,8 @@ class BoxCapture {
   double CaptureLine(double x, double theta) const;
 
   /// Traces T over a slice (see the file comment). Lateral samples are simulated in parallel
-  /// (TBB, on all cores): the grid, then each interval's bisection; the result is that of a
-  /// serial trace.
+  /// (TBB, on all cores): the grid, then each interval's bisection, and within each lateral
+  /// sample its uniform theta grid (parallel_orientations); the result is that of a serial trace.
   CaptureTrace Trace(const ThetaInterval& theta) const;
 
   /// The inner polygon of C(a, d) on the slice of `trace`: front region ∩ staircase under

@@ -41,6 +41,7 @@ pushgrasp_test(mechanics_property_tests
 pushgrasp_test(regions_unit_tests
   SOURCES unit/regions/soundness_test.cpp unit/regions/sliced_region_test.cpp unit/regions/pose_region_test.cpp
           unit/regions/disk_capture_test.cpp unit/regions/capture_region_test.cpp
+          unit/regions/box_capture_test.cpp
   LIBS pushgrasp::regions)
 
 # Capture regions against the forward simulator: tens of thousands of simulations, so in an
