@@ -19,8 +19,9 @@ namespace {
 // The key must name every field of what a trace depends on: a field added to one of these
 // structs changes its size and stops the build here, until CaptureTraceInputs writes it too
 // (then update the size, and kCaptureModelVersion if old traces are wrong for the new field's
-// default).
-static_assert(sizeof(BoxCaptureOptions) == 120, "BoxCaptureOptions changed: add the field to CaptureTraceInputs");
+// default). BoxCaptureOptions::parallel_orientations is left out on purpose: it changes the
+// schedule, not the trace (box_capture.hpp).
+static_assert(sizeof(BoxCaptureOptions) == 128, "BoxCaptureOptions changed: add the field to CaptureTraceInputs");
 static_assert(sizeof(SimulationOptions) == 56, "SimulationOptions changed: add the field to CaptureTraceInputs");
 static_assert(sizeof(HandGeometry) == 96, "HandGeometry changed: add the field to CaptureTraceInputs");
 static_assert(sizeof(PushParameterRanges) == 56, "PushParameterRanges changed: add the field to CaptureTraceInputs");

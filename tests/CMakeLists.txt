@@ -41,7 +41,7 @@ pushgrasp_test(mechanics_property_tests
 pushgrasp_test(regions_unit_tests
   SOURCES unit/regions/soundness_test.cpp unit/regions/sliced_region_test.cpp unit/regions/pose_region_test.cpp
           unit/regions/disk_capture_test.cpp unit/regions/capture_region_test.cpp
-          unit/regions/capture_library_test.cpp
+          unit/regions/capture_library_test.cpp unit/regions/box_capture_test.cpp
   LIBS pushgrasp::regions)
 # The shipped capture traces (data/captures) are compared with fresh ones.
 target_compile_definitions(regions_unit_tests PRIVATE PUSHGRASP_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
