@@ -6,8 +6,6 @@
 #include <limits>
 #include <numeric>
 #include <stdexcept>
-#include <cstdlib>
-#include <cstdio>
 
 #include "planner/actions/action_world.hpp"
 #include "planner/actions/hand_path.hpp"
@@ -123,8 +121,23 @@ regions::WorkspaceVolume SweptProfileOuter(const PolygonSet& profile_in_hand, co
   return regions::WorkspaceVolume::Prism(PolygonSet::UnionOf(swept), z0, z1);
 }
 
-ActionResult PushGrasp(const ActionEnvironment& env, const std::string& object_name, const GoalSpec& goal,
-                       const regions::WorkspaceVolume& avoid) {
+namespace {
+
+enum class GraspMode { kPush, kDirect };
+
+/// One hand placement to try: where the hand starts its final straight motion, how far it moves
+/// and what the object does meanwhile.
+struct Placement {
+  HandPose X_WH;          ///< push-grasps: the hand at the push's start; direct: at the grasp
+  double distance = 0;    ///< the push distance d (0 for direct grasps)
+  double approach = 0;    ///< the approach before it (along v)
+  double back_off = 0;    ///< from the estimate along -v (push-grasps; 0 for direct grasps)
+};
+
+/// The push-grasp / direct-grasp search (push_grasp.hpp), in one loop: the two differ in where
+/// the hand is placed and in the capture test.
+ActionResult SearchGrasp(const ActionEnvironment& env, const std::string& object_name, const GoalSpec& goal,
+                         const regions::WorkspaceVolume& avoid, GraspMode mode) {
   const ObjectState& object = env.Object(object_name);
   const mechanics::HandGeometry& hand = env.hand();
   const ActionOptions& options = env.options();
@@ -148,19 +161,17 @@ ActionResult PushGrasp(const ActionEnvironment& env, const std::string& object_n
 
   // Directions ordered by the objects the hand's swept profile meets (fewest first, then angle).
   const double support_z = env.supports().at(object.support).z;
-  const PolygonSet volume_of_u = regions::FootprintVolumeOuter(object.shape, object.uncertainty);
-  const std::vector<Vec2> u_points = Vertices(volume_of_u);
+  const std::vector<Vec2> u_points = Vertices(regions::FootprintVolumeOuter(object.shape, object.uncertainty));
   std::vector<Disc> discs;
   for (const ObjectState& other : env.objects()) {
     if (other.name == object.name) continue;
     const geometry::Box2d box = env.UncertaintyVolumeOf(other).Footprint().Bounds();
-    const Vec2 centre = (box.min + box.max) / 2;
-    discs.push_back({centre, (box.max - box.min).norm() / 2});
+    discs.push_back({(box.min + box.max) / 2, (box.max - box.min).norm() / 2});
   }
   struct Direction {
     double angle;
     int met;
-    double back_off;
+    double lowest;  ///< U's volume's lowest extent along the direction, from the estimate
   };
   std::vector<Direction> directions;
   const double half_width = hand.palm_width / 2 + hand.finger_radius;
@@ -168,13 +179,17 @@ ActionResult PushGrasp(const ActionEnvironment& env, const std::string& object_n
     const double angle = geometry::WrapAngle(2 * M_PI * k / options.directions);
     const double lowest = LowestAlong(u_points, object.estimate, angle);
     const double back_off = std::max(0.0, hand.finger_length + options.back_off_margin - lowest);
-    const int met = DiscsMet(discs, object.estimate, angle, half_width, -back_off - options.approach_distance -
-                                                                            hand.wrist_length,
-                             hand.finger_length);
-    directions.push_back({angle, met, back_off});
+    const int met = DiscsMet(discs, object.estimate, angle, half_width,
+                             -back_off - options.approach_distance - hand.wrist_length, hand.finger_length);
+    directions.push_back({angle, met, lowest});
   }
   std::stable_sort(directions.begin(), directions.end(),
                    [](const Direction& a, const Direction& b) { return a.met < b.met; });
+  // Direct grasps: the estimate at the middle depth of the direct-grasp region.
+  std::vector<regions::InnerRegion<frames::Hand>> direct_regions;
+  if (mode == GraspMode::kDirect)
+    for (double aperture : apertures)
+      direct_regions.push_back(regions::DirectGraspRegionInner(object.shape, hand, aperture));
   result.times.ordering_ms += MsSince(ordering_start);
 
   const ActionWorld world(env, object.name, avoid);
@@ -183,8 +198,11 @@ ActionResult PushGrasp(const ActionEnvironment& env, const std::string& object_n
   const double band_z1 = pushing_z + hand.finger_radius + options.lift_height;
 
   ActionStatus furthest = ActionStatus::kNotCapturable;
-  std::string furthest_reason = "U is not inside C(a, d) for any direction, aperture and lateral offset within " +
-                                Metres(options.max_push_distance);
+  std::string furthest_reason =
+      mode == GraspMode::kPush
+          ? "U is not inside C(a, d) for any direction, aperture and lateral offset within " +
+                Metres(options.max_push_distance)
+          : "U is not inside the direct-grasp region for any direction, aperture and lateral offset";
   std::size_t best_penetrated = std::numeric_limits<std::size_t>::max();
   const auto failed = [&](ActionStatus status, std::string why) {
     if (Progress(status) > Progress(furthest)) {
@@ -192,39 +210,73 @@ ActionResult PushGrasp(const ActionEnvironment& env, const std::string& object_n
       furthest_reason = std::move(why);
     }
   };
+  const auto make_action = [&](const HandPath& path, std::vector<regions::PosesAfterTravel<frames::World>> nu,
+                               const Direction& direction, double aperture, double offset, const Placement& placement,
+                               const Contacts& contacts) {
+    Action action;
+    action.kind = ActionKind::kPushGrasp;
+    action.object = object.name;
+    action.trajectory = Timed(env, path.waypoints);
+    action.stages = path.stages;
+    action.nu = std::move(nu);
+    action.push = PushChoice{direction.angle, aperture, offset, placement.back_off, placement.distance, placement.X_WH};
+    action.penetrated = contacts.penetrated;
+    return action;
+  };
+  const auto keep_candidate = [&](Action action) {
+    if (action.penetrated.size() < best_penetrated) {
+      best_penetrated = action.penetrated.size();
+      result.best_candidate = std::move(action);
+    }
+  };
 
   for (const Direction& direction : directions) {
     const HandPose X_WH0 = HandFrame(object.estimate, direction.angle);
-    // U in the frame of the hand at offset 0, backed off: positions map exactly.
-    const HandPose X_WHb = X_WH0 * geometry::Pose2<frames::Hand, frames::Hand>{0, -direction.back_off, 0};
-    const regions::OuterRegion<frames::Hand> u_in_hand_b = object.uncertainty.ChangedFrame(X_WHb.Inverse());
     bool direction_unreachable = false;
-    for (double aperture : apertures) {
-      if (direction_unreachable) break;
-      const regions::PushGraspCapture& capture = env.PushGraspCaptureOf(object, aperture);
+    for (std::size_t a = 0; a < apertures.size() && !direction_unreachable; ++a) {
+      const double aperture = apertures[a];
       const PolygonSet profile = PushGraspProfileOuter(hand, aperture);
+      // The hand at offset 0: backed off until it clears Volume(o, U) (push-grasps), or with the
+      // estimate at the middle depth of the direct-grasp region (direct grasps).
+      double depth = 0;
+      if (mode == GraspMode::kDirect) {
+        const geometry::Box2d box = direct_regions[a].Projection().Bounds();
+        if (box.IsEmpty()) continue;
+        depth = (box.min.y() + box.max.y()) / 2;
+      }
+      const double back_off = std::max(0.0, hand.finger_length + options.back_off_margin - direction.lowest - depth);
+      const HandPose X_WH_lateral0 =
+          X_WH0 * geometry::Pose2<frames::Hand, frames::Hand>{0, mode == GraspMode::kPush ? -back_off : -depth, 0};
+      // U in that frame: positions map exactly; lateral offsets only translate it.
+      const regions::OuterRegion<frames::Hand> u_in_hand0 = object.uncertainty.ChangedFrame(X_WH_lateral0.Inverse());
       for (double offset : LateralOffsets(aperture, options.lateral_step)) {
         ++result.times.candidates;
-        const std::string where = "direction " + std::to_string(static_cast<int>(std::lround(
-                                      direction.angle * 180 / M_PI))) +
+        const std::string where = "direction " +
+                                  std::to_string(static_cast<int>(std::lround(direction.angle * 180 / M_PI))) +
                                   " deg, aperture " + Metres(aperture) + ", offset " + Metres(offset);
-        // The hand at lateral offset `offset`: U moves by -offset along the hand's x.
         Clock::time_point start = Clock::now();
-        const HandPose X_WH = X_WHb * geometry::Pose2<frames::Hand, frames::Hand>{offset, 0, 0};
-        const regions::OuterRegion<frames::Hand> u_in_hand = u_in_hand_b.Translated({-offset, 0});
-        const regions::MinimumPushDistance minimum = capture.MinimumDistance(u_in_hand, options.max_push_distance);
-        if (std::getenv("PG_DEBUG"))
-          std::fprintf(stderr, "%s: minimum %s %.3f ms\n", where.c_str(), minimum.reason.c_str(), MsSince(start));
-        if (!minimum.Succeeded()) {
+        Placement placement;
+        placement.X_WH = X_WH_lateral0 * geometry::Pose2<frames::Hand, frames::Hand>{offset, 0, 0};
+        const regions::OuterRegion<frames::Hand> u_in_hand = u_in_hand0.Translated({-offset, 0});
+        if (mode == GraspMode::kPush) {
+          const regions::MinimumPushDistance minimum =
+              env.PushGraspCaptureOf(object, aperture).MinimumDistance(u_in_hand, options.max_push_distance);
           result.times.capture_ms += MsSince(start);
-          continue;
+          if (!minimum.Succeeded()) continue;
+          placement.distance = minimum.distance;
+          placement.approach = options.approach_distance;
+          placement.back_off = back_off;
+        } else {
+          const bool inside = regions::CertainlyInside(u_in_hand, direct_regions[a]);
+          result.times.capture_ms += MsSince(start);
+          if (!inside) continue;
+          placement.approach = back_off + options.approach_distance;
         }
-        const double d = minimum.distance;
-        result.times.capture_ms += MsSince(start);
+        const double d = placement.distance;
 
-        // The arm: approach, push, lift, in either roll; its meshes along tau, then the hand's
-        // pushing profile over approach and push (2.5D).
-        const HandPose X_WH_approach = X_WH * geometry::Pose2<frames::Hand, frames::Hand>{0, -options.approach_distance, 0};
+        // The arm: approach, push, lift, in either roll, with a path clear of the static scene.
+        const HandPose X_WH_approach =
+            placement.X_WH * geometry::Pose2<frames::Hand, frames::Hand>{0, -placement.approach, 0};
         const Eigen::Vector3d v(std::cos(direction.angle), std::sin(direction.angle), 0);
         HandPath path;
         Contacts contacts;
@@ -238,7 +290,7 @@ ActionResult PushGrasp(const ActionEnvironment& env, const std::string& object_n
         for (HandRoll roll : {HandRoll::kToolXUp, HandRoll::kToolXDown}) {
           start = Clock::now();
           path = PlanHandPath(env, ToolPoseOfHand(X_WH_approach, pushing_z, roll),
-                              {{"approach", v, options.approach_distance},
+                              {{"approach", v, placement.approach},
                                {"push", v, d},
                                {"lift", Eigen::Vector3d::UnitZ(), options.lift_height}},
                               env.HomeConfiguration(), clear_of_statics, options.ik_attempts);
@@ -256,42 +308,30 @@ ActionResult PushGrasp(const ActionEnvironment& env, const std::string& object_n
           failed(ActionStatus::kCollidesWithAvoid, where + ": the arm meets the static scene");
           continue;
         }
-        if (std::getenv("PG_DEBUG")) {
-          std::fprintf(stderr, "%s: arm penetrates", where.c_str());
-          for (const auto& n : contacts.penetrated) std::fprintf(stderr, " %s", n.c_str());
-          std::fprintf(stderr, "%s\n", contacts.avoid_hit ? " (avoid)" : "");
-        }
+        // The hand's pushing profile over approach and push (2.5D).
         start = Clock::now();
-        contacts.Merge(world.VolumeMeets(SweptProfileOuter(profile, X_WH, -options.approach_distance, d, band_z0,
+        contacts.Merge(world.VolumeMeets(SweptProfileOuter(profile, placement.X_WH, -placement.approach, d, band_z0,
                                                            band_z1)),
                        env.objects());
         result.times.collision_ms += MsSince(start);
         if (!contacts.Free()) {
-          // Record it as a candidate; nu would only add to its penetrated objects.
           failed(ActionStatus::kCollidesWithAvoid, where + ": the arm or the hand meets avoidVol");
-          if (contacts.penetrated.size() < best_penetrated) {
-            best_penetrated = contacts.penetrated.size();
-            Action candidate;
-            candidate.kind = ActionKind::kPushGrasp;
-            candidate.object = object.name;
-            candidate.trajectory = Timed(env, path.waypoints);
-            candidate.stages = path.stages;
-            candidate.nu = {{0.0, object.uncertainty}};
-            candidate.push = PushChoice{direction.angle, aperture, offset, direction.back_off, d, X_WH};
-            candidate.penetrated = contacts.penetrated;
-            result.best_candidate = std::move(candidate);
-          }
+          // nu would only add to the penetrated objects.
+          keep_candidate(make_action(path, {{0.0, object.uncertainty}}, direction, aperture, offset, placement,
+                                     contacts));
           continue;
         }
 
-        // nu along the push, its last region inside G, and Volume(o, nu) against avoidVol.
+        // nu along the push (direct grasps: the object does not move), its last region inside G.
         start = Clock::now();
-        const int steps = std::max(1, static_cast<int>(std::ceil(d / options.nu_step)));
         std::vector<regions::PosesAfterTravel<frames::World>> nu{{0.0, object.uncertainty}};
-        for (const auto& during : capture.UncertaintyDuringPush(d, steps)) {
-          if (during.travel == 0) continue;
-          const HandPose X_WHs = X_WH * geometry::Pose2<frames::Hand, frames::Hand>{0, during.travel, 0};
-          nu.push_back({during.travel, during.region.ChangedFrame(X_WHs)});
+        if (mode == GraspMode::kPush) {
+          const int steps = std::max(1, static_cast<int>(std::ceil(d / options.nu_step)));
+          for (const auto& during : env.PushGraspCaptureOf(object, aperture).UncertaintyDuringPush(d, steps)) {
+            if (during.travel == 0) continue;
+            const HandPose X_WHs = placement.X_WH * geometry::Pose2<frames::Hand, frames::Hand>{0, during.travel, 0};
+            nu.push_back({during.travel, during.region.ChangedFrame(X_WHs)});
+          }
         }
         const bool in_goal = CertainlyInGoal(object, nu.back().region, support_z, goal);
         result.times.capture_ms += MsSince(start);
@@ -305,30 +345,30 @@ ActionResult PushGrasp(const ActionEnvironment& env, const std::string& object_n
           if (contacts.avoid_hit) break;
         }
         result.times.collision_ms += MsSince(start);
-
-        Action action;
-        action.kind = ActionKind::kPushGrasp;
-        action.object = object.name;
-        action.trajectory = Timed(env, path.waypoints);
-        action.stages = path.stages;
-        action.nu = std::move(nu);
-        action.push = PushChoice{direction.angle, aperture, offset, direction.back_off, d, X_WH};
-        action.penetrated = contacts.penetrated;
+        Action action = make_action(path, std::move(nu), direction, aperture, offset, placement, contacts);
         if (contacts.Free()) {
           result.action = std::move(action);
           return result;
         }
-        const std::string hit = contacts.static_hit ? "the static scene" : "avoidVol";
-        failed(ActionStatus::kCollidesWithAvoid, where + ": the arm, the hand or the object meets " + hit);
-        if (action.penetrated.size() < best_penetrated) {
-          best_penetrated = action.penetrated.size();
-          result.best_candidate = std::move(action);
-        }
+        failed(ActionStatus::kCollidesWithAvoid, where + ": Volume(o, nu) meets avoidVol");
+        keep_candidate(std::move(action));
       }
     }
   }
   result.Fail(furthest, furthest_reason);
   return result;
+}
+
+}  // namespace
+
+ActionResult PushGrasp(const ActionEnvironment& env, const std::string& object, const GoalSpec& goal,
+                       const regions::WorkspaceVolume& avoid) {
+  return SearchGrasp(env, object, goal, avoid, GraspMode::kPush);
+}
+
+ActionResult DirectGrasp(const ActionEnvironment& env, const std::string& object, const GoalSpec& goal,
+                         const regions::WorkspaceVolume& avoid) {
+  return SearchGrasp(env, object, goal, avoid, GraspMode::kDirect);
 }
 
 }  // namespace pushgrasp::planner

@@ -31,6 +31,14 @@ namespace pushgrasp::planner {
 ActionResult PushGrasp(const ActionEnvironment& env, const std::string& object, const GoalSpec& goal,
                        const regions::WorkspaceVolume& avoid);
 
+/// The direct grasp of the pick-and-place baseline (no push): the same search, but the hand is
+/// placed with the object's estimate at the middle depth of the direct-grasp region
+/// (regions::DirectGraspRegionInner), U must lie inside that region, and the hand approaches
+/// along v from where it clears Volume(o, U) to that pose, closes and lifts. The action's kind is
+/// kPushGrasp with push distance 0 and no "push" stage; nu is U throughout.
+ActionResult DirectGrasp(const ActionEnvironment& env, const std::string& object, const GoalSpec& goal,
+                         const regions::WorkspaceVolume& avoid);
+
 /// The hand's pushing profile at `aperture` as an outer polygon in the hand frame (palm, fingers:
 /// each rounded segment's circumscribed hull).
 geometry::PolygonSet PushGraspProfileOuter(const mechanics::HandGeometry& hand, double aperture);

@@ -68,33 +68,45 @@ void VerifyPushGrasp(const ActionEnvironment& env, const Action& action, const G
   const regions::PushGraspCapture capture(object.shape, env.hand(), push.aperture, object.ranges);
   const HandPose& X_WH = push.hand_start;
   const regions::OuterRegion<frames::Hand> u_in_hand = object.uncertainty.ChangedFrame(X_WH.Inverse());
-  if (!regions::CertainlyInside(u_in_hand, capture.RegionOver(push.distance, {-M_PI, M_PI}).region))
+  const bool direct = push.distance == 0;
+  if (direct) {
+    if (!regions::CertainlyInside(u_in_hand, regions::DirectGraspRegionInner(object.shape, env.hand(), push.aperture)))
+      problems.push_back("U is not inside the direct-grasp region at the recorded hand pose");
+  } else if (!regions::CertainlyInside(u_in_hand, capture.RegionOver(push.distance, {-M_PI, M_PI}).region)) {
     problems.push_back("U is not inside C(a, d) at the recorded hand pose");
+  }
 
-  // nu re-derived: the capture regions for the rest of the push, in the moving hand frame.
-  const int steps = std::max(1, static_cast<int>(std::ceil(push.distance / env.options().nu_step)));
+  // nu re-derived: the capture regions for the rest of the push, in the moving hand frame; a
+  // direct grasp does not move the object.
   std::vector<regions::OuterRegion<frames::World>> nu{object.uncertainty};
-  for (const auto& during : capture.UncertaintyDuringPush(push.distance, steps)) {
-    if (during.travel == 0) continue;
-    nu.push_back(during.region.ChangedFrame(X_WH * geometry::Pose2<frames::Hand, frames::Hand>{0, during.travel, 0}));
+  if (!direct) {
+    const int steps = std::max(1, static_cast<int>(std::ceil(push.distance / env.options().nu_step)));
+    for (const auto& during : capture.UncertaintyDuringPush(push.distance, steps)) {
+      if (during.travel == 0) continue;
+      nu.push_back(
+          during.region.ChangedFrame(X_WH * geometry::Pose2<frames::Hand, frames::Hand>{0, during.travel, 0}));
+    }
   }
   const HandPose X_WH_end = X_WH * geometry::Pose2<frames::Hand, frames::Hand>{0, push.distance, 0};
-  const regions::OuterRegion<frames::World> in_hand = capture.InHandOuter().ChangedFrame(X_WH_end);
+  const regions::OuterRegion<frames::World> last =
+      direct ? object.uncertainty : capture.InHandOuter().ChangedFrame(X_WH_end);
   bool in_goal = false;
   for (const regions::SupportSurface& support : goal.supports) {
     if (support.z != support_z) continue;
-    regions::GoalRegionOptions goal_options;
-    const regions::InnerRegion<frames::World> g = regions::GoalRegionInner(object.shape, support, goal.ngr, goal_options);
-    if (regions::CertainlyInside(in_hand, g)) in_goal = true;
+    const regions::InnerRegion<frames::World> g = regions::GoalRegionInner(object.shape, support, goal.ngr);
+    if (regions::CertainlyInside(last, g)) in_goal = true;
   }
-  if (!in_goal) problems.push_back("nu's last region (the object in the hand) is not inside G");
+  if (!in_goal) problems.push_back("nu's last region is not inside G");
 
   const double pushing_z = env.PushingHeight(object.support);
-  CheckStage(env, action, "push", X_WH, X_WH_end, pushing_z, problems);
+  if (!direct) CheckStage(env, action, "push", X_WH, X_WH_end, pushing_z, problems);
   const double r = env.hand().finger_radius;
+  // The hand's approach: from its first configuration's tool position to the push's start.
+  const Eigen::Vector3d p0 = env.arm().ToolPose(action.trajectory.front().q).translation();
+  const double approach = (p0 - Eigen::Vector3d(X_WH.x, X_WH.y, pushing_z)).norm();
   const regions::WorkspaceVolume profile =
-      SweptProfileOuter(PushGraspProfileOuter(env.hand(), push.aperture), X_WH, -env.options().approach_distance,
-                        push.distance, pushing_z - r, pushing_z + r + env.options().lift_height);
+      SweptProfileOuter(PushGraspProfileOuter(env.hand(), push.aperture), X_WH, -approach, push.distance,
+                        pushing_z - r, pushing_z + r + env.options().lift_height);
   for (const regions::HeightBand& band : profile.bands())
     if (avoid.Penetrates(band.area, band.z0, band.z1)) problems.push_back("the hand's pushing profile meets avoidVol");
   for (const auto& region : nu) {

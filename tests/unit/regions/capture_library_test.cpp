@@ -463,8 +463,7 @@ TEST(CaptureTraceIoTest, TheKeyNamesEveryInputButTheHeight) {
   differs(CaptureTraceInputs(kBox, Hand(), kAperture + 1e-9, ranges, options, PushAction::kPushGrasp), "aperture");
   differs(CaptureTraceInputs(kBox, Hand(), kAperture, ranges, options, PushAction::kSweep), "action");
   for (double HandGeometry::*field : {&HandGeometry::palm_width, &HandGeometry::finger_radius,
-                                      &HandGeometry::finger_length, &HandGeometry::wrist_length,
-                                      &HandGeometry::pushing_height}) {
+                                      &HandGeometry::finger_length, &HandGeometry::wrist_length}) {
     HandGeometry hand = Hand();
     hand.*field *= 1.001;
     differs(CaptureTraceInputs(kBox, hand, kAperture, ranges, options, PushAction::kPushGrasp), "a hand field");
@@ -498,9 +497,11 @@ TEST(CaptureTraceIoTest, TheKeyNamesEveryInputButTheHeight) {
   BoxCaptureOptions record = options;
   record.simulation.record_trajectory = !record.simulation.record_trajectory;
   differs(CaptureTraceInputs(kBox, Hand(), kAperture, ranges, record, PushAction::kPushGrasp), "record_trajectory");
-  // The height changes no trace, and neither does the hand's name.
+  // The object's height changes no trace (traces are planar), and neither do the hand's name
+  // and pushing height.
   HandGeometry renamed = Hand();
   renamed.name = "other";
+  renamed.pushing_height *= 2;
   EXPECT_EQ(CaptureTraceInputs(ObjectShape::Box(0.06, 0.04, 0.5), renamed, kAperture, ranges, options,
                                PushAction::kPushGrasp),
             base);
@@ -558,7 +559,8 @@ TEST(ShippedCapturesTest, AShippedSliceEqualsAFreshTrace) {
     const CaptureTrace fresh = capture.Trace(shipped->trace.theta);
     EXPECT_EQ(fresh.x, shipped->trace.x);
     EXPECT_EQ(fresh.top, shipped->trace.top);
-    EXPECT_EQ(fresh.simulations, shipped->trace.simulations);
+    // Not the simulation count: an upper bound that depends on the schedule (parallel
+    // orientations count every grid line of an uncaptured sample).
   }
 }
 
