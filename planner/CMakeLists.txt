@@ -11,6 +11,7 @@ add_library(pushgrasp_planner
   actions/hand_path.cpp
   actions/push_grasp.cpp
   actions/verify.cpp
+  actions/internal/search_support.cpp
 )
 add_library(pushgrasp::planner ALIAS pushgrasp_planner)
 target_link_libraries(pushgrasp_planner

@@ -5,7 +5,8 @@
 # (regions/capture_model_version.hpp).
 #
 #   scripts/precompute_captures.sh          what is shipped today: the juice box of
-#                                           data/scenes/tabletop.yaml, push-grasp at 0.16 m and sweep
+#                                           data/scenes/tabletop.yaml, push-grasp at 0.16 m and sweep,
+#                                           and the cereal box's sweep
 #   scripts/precompute_captures.sh --all    every box of every scene in data/scenes, every aperture
 #
 # PUSHGRASP=path/to/pushgrasp overrides the binary (default: build/bin/pushgrasp).
@@ -28,6 +29,7 @@ if [ "${1:-}" = "--all" ]; then
   done
 else
   "$bin" precompute "$root/data/scenes/tabletop.yaml" --cache "$fresh" --no-shipped --object juice_box --aperture 0.16
+  "$bin" precompute "$root/data/scenes/tabletop.yaml" --cache "$fresh" --no-shipped --object cereal_box --action sweep
 fi
 
 mkdir -p "$out"

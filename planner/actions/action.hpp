@@ -53,7 +53,7 @@ struct TrajectoryStage {
 };
 
 /// The pushing parameters of a push-grasp or sweep: the hand frame at the start of the push
-/// (push-grasps) or the sweep frame (sweeps) in the world, and the push itself.
+/// (and for sweeps the sweep frame) in the world, and the push itself.
 struct PushChoice {
   double direction = 0;        ///< rad: the push direction v in the world (angle of +y of the frame)
   double aperture = 0;         ///< m
@@ -61,6 +61,9 @@ struct PushChoice {
   double back_off = 0;         ///< m, along -v from the object's estimate
   double distance = 0;         ///< m: the push distance d
   geometry::Pose2<frames::World, frames::Hand> hand_start;  ///< the hand frame when the push starts
+  /// Sweeps: the sweep frame when the sweep starts (HandGeometry::SweepProfile; hand_start is
+  /// the same hand pose in the hand frame).
+  std::optional<geometry::Pose2<frames::World, frames::Sweep>> sweep_start;
 };
 
 /// Time spent per stage of the search (ms), summed over the candidates tried.

@@ -8,16 +8,28 @@
 
 namespace pushgrasp::planner {
 
+namespace {
+
+regions::CaptureLibrary::Options MemoryOnly() {
+  regions::CaptureLibrary::Options options;
+  options.disk = false;
+  return options;
+}
+
+}  // namespace
+
 ActionEnvironment::ActionEnvironment(robot::Arm arm, mechanics::HandGeometry hand, double payload,
                                      std::vector<regions::SupportSurface> supports, std::vector<StaticBody> statics,
-                                     std::vector<ObjectState> objects, ActionOptions options)
+                                     std::vector<ObjectState> objects, ActionOptions options,
+                                     std::shared_ptr<regions::CaptureLibrary> captures)
     : arm_(std::move(arm)),
       hand_(std::move(hand)),
       payload_(payload),
       supports_(std::move(supports)),
       statics_(std::move(statics)),
       objects_(std::move(objects)),
-      options_(std::move(options)) {
+      options_(std::move(options)),
+      captures_(captures ? std::move(captures) : std::make_shared<regions::CaptureLibrary>(MemoryOnly())) {
   if (supports_.empty()) throw std::invalid_argument("ActionEnvironment: no support surface");
   std::set<std::string> names;
   for (const ObjectState& object : objects_) {
@@ -44,18 +56,11 @@ const ObjectState& ActionEnvironment::Object(const std::string& name) const {
 
 const regions::PushGraspCapture& ActionEnvironment::PushGraspCaptureOf(const ObjectState& object,
                                                                        double aperture) const {
-  const std::lock_guard<std::mutex> lock(mutex_);
-  auto& slot = push_grasp_[{object.name, aperture}];
-  if (!slot) slot = std::make_unique<regions::PushGraspCapture>(object.shape, hand_, aperture, object.ranges);
-  return *slot;
+  return captures_->PushGrasp(object.shape, hand_, aperture, object.ranges);
 }
 
 const regions::SweepCapture& ActionEnvironment::SweepCaptureOf(const ObjectState& object) const {
-  const std::lock_guard<std::mutex> lock(mutex_);
-  auto& slot = sweep_[object.name];
-  if (!slot)
-    slot = std::make_unique<regions::SweepCapture>(object.shape, hand_, hand_.apertures.back(), object.ranges);
-  return *slot;
+  return captures_->Sweep(object.shape, hand_, hand_.apertures.back(), object.ranges);
 }
 
 const regions::WorkspaceVolume& ActionEnvironment::UncertaintyVolumeOf(const ObjectState& object) const {

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "geometry/mesh.hpp"
+#include "regions/capture_library.hpp"
 #include "regions/capture_region.hpp"
 #include "regions/goal_region.hpp"
 #include "regions/sweep_capture.hpp"
@@ -75,11 +76,14 @@ struct StaticBody {
 
 class ActionEnvironment {
  public:
-  /// Throws std::invalid_argument for an empty support list, an object whose support index is
-  /// out of range, or duplicate object names.
+  /// Capture regions come from `captures` (shared: the on-disk cache and the shipped traces,
+  /// regions/capture_library.hpp); null: a library of its own in memory only. Throws
+  /// std::invalid_argument for an empty support list, an object whose support index is out of
+  /// range, or duplicate object names.
   ActionEnvironment(robot::Arm arm, mechanics::HandGeometry hand, double payload,
                     std::vector<regions::SupportSurface> supports, std::vector<StaticBody> statics,
-                    std::vector<ObjectState> objects, ActionOptions options = {});
+                    std::vector<ObjectState> objects, ActionOptions options = {},
+                    std::shared_ptr<regions::CaptureLibrary> captures = nullptr);
 
   const robot::Arm& arm() const { return arm_; }
   const mechanics::HandGeometry& hand() const { return hand_; }
@@ -88,17 +92,19 @@ class ActionEnvironment {
   const std::vector<StaticBody>& statics() const { return statics_; }
   const std::vector<ObjectState>& objects() const { return objects_; }
   const ActionOptions& options() const { return options_; }
+  const regions::CaptureLibrary& captures() const { return *captures_; }
   ActionOptions& mutable_options() { return options_; }
   /// Throws std::invalid_argument naming the object if there is none of that name.
   const ObjectState& Object(const std::string& name) const;
   /// The configuration IK starts from: the middle of the joint ranges.
   const Eigen::VectorXd& HomeConfiguration() const { return home_; }
 
-  /// The push-grasp capture regions of `object` at `aperture`, computed once (cached for the
-  /// environment's life; safe to call from several threads).
+  /// The push-grasp capture regions of `object` at `aperture`, from the capture library
+  /// (computed once; safe to call from several threads). Throws std::invalid_argument for an
+  /// aperture the object cannot pass.
   const regions::PushGraspCapture& PushGraspCaptureOf(const ObjectState& object, double aperture) const;
-  /// The sweep capture regions of `object` (the sweep profile does not depend on the aperture;
-  /// the largest is used).
+  /// The sweep capture regions of `object`, from the capture library (the sweep profile does not
+  /// depend on the aperture; the largest is used).
   const regions::SweepCapture& SweepCaptureOf(const ObjectState& object) const;
 
   /// Volume(o, U(o)) as a 2.5D prism over the object's support (outer), computed once.
@@ -116,9 +122,8 @@ class ActionEnvironment {
   std::vector<ObjectState> objects_;
   ActionOptions options_;
   Eigen::VectorXd home_;
+  std::shared_ptr<regions::CaptureLibrary> captures_;
   mutable std::mutex mutex_;
-  mutable std::map<std::pair<std::string, double>, std::unique_ptr<regions::PushGraspCapture>> push_grasp_;
-  mutable std::map<std::string, std::unique_ptr<regions::SweepCapture>> sweep_;
   mutable std::map<std::string, std::unique_ptr<regions::WorkspaceVolume>> volumes_;
 };
 

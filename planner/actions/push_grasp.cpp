@@ -9,35 +9,19 @@
 
 #include "planner/actions/action_world.hpp"
 #include "planner/actions/hand_path.hpp"
+#include "planner/actions/internal/search_support.hpp"
 #include "regions/volume.hpp"
 
 namespace pushgrasp::planner {
 
-namespace {
-
-using Clock = std::chrono::steady_clock;
 using geometry::PolygonSet;
 using geometry::Vec2;
 using HandPose = geometry::Pose2<frames::World, frames::Hand>;
+using internal::Clock;
+using internal::Metres;
+using internal::MsSince;
 
-double MsSince(Clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
-
-/// Progress of a failed candidate: a later failure is more informative (ActionStatus order).
-int Progress(ActionStatus status) {
-  switch (status) {
-    case ActionStatus::kNoAperture: return 0;
-    case ActionStatus::kNotCapturable: return 1;
-    case ActionStatus::kNotInGoal: return 2;
-    case ActionStatus::kNoIk: return 3;
-    case ActionStatus::kCollidesWithAvoid: return 4;
-    default: return 5;
-  }
-}
-
-/// The convex pieces of the profile (one per rounded segment), hand frame, outer.
-std::vector<PolygonSet> ProfilePiecesOuter(const mechanics::HandGeometry& hand, double aperture) {
+std::vector<PolygonSet> PushGraspProfilePiecesOuter(const mechanics::HandGeometry& hand, double aperture) {
   std::vector<PolygonSet> pieces;
   for (const mechanics::RoundedSegment& part : hand.PushGraspProfile(aperture).parts) {
     // A part of radius 0 (the palm line) is bounded by a thin capsule around it.
@@ -49,75 +33,16 @@ std::vector<PolygonSet> ProfilePiecesOuter(const mechanics::HandGeometry& hand, 
   return pieces;
 }
 
-/// The rotation of a direction for the ordering heuristic: how many other objects' bounding
-/// discs (estimate, bounding radius + 3 sigma-ish: the radius of U's projection) the hand's
-/// swept rectangle meets.
-struct Disc {
-  Vec2 centre;
-  double radius;
-};
-
-int DiscsMet(const std::vector<Disc>& discs, const Vec2& origin, double direction, double half_width, double y0,
-             double y1) {
-  const Vec2 v(std::cos(direction), std::sin(direction));
-  const Vec2 x(v.y(), -v.x());  // the hand's lateral axis
-  int met = 0;
-  for (const Disc& disc : discs) {
-    const Vec2 p = disc.centre - origin;
-    const double px = p.dot(x), py = p.dot(v);
-    const double dx = std::max(0.0, std::abs(px) - half_width);
-    const double dy = std::max({0.0, y0 - py, py - y1});
-    if (dx * dx + dy * dy < disc.radius * disc.radius) ++met;
-  }
-  return met;
-}
-
-/// Lateral offsets 0, +s, -s, 2s, -2s, ... within [-limit, limit].
-std::vector<double> LateralOffsets(double limit, double step) {
-  std::vector<double> offsets{0.0};
-  for (int k = 1; k * step <= limit + 1e-12; ++k) {
-    offsets.push_back(k * step);
-    offsets.push_back(-k * step);
-  }
-  return offsets;
-}
-
-/// The lowest extent of `points` along `direction` relative to `origin`.
-double LowestAlong(const std::vector<Vec2>& points, const Vec2& origin, double direction) {
-  const Vec2 v(std::cos(direction), std::sin(direction));
-  double lowest = std::numeric_limits<double>::infinity();
-  for (const Vec2& p : points) lowest = std::min(lowest, (p - origin).dot(v));
-  return lowest;
-}
-
-std::vector<Vec2> Vertices(const PolygonSet& set) {
-  std::vector<Vec2> points;
-  for (const geometry::PolygonWithHoles2d& polygon : set.ToDoubles())
-    points.insert(points.end(), polygon.outer.begin(), polygon.outer.end());
-  return points;
-}
-
-std::string Metres(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.3f m", value);
-  return text;
-}
-
-}  // namespace
-
 PolygonSet PushGraspProfileOuter(const mechanics::HandGeometry& hand, double aperture) {
-  return PolygonSet::UnionOf(ProfilePiecesOuter(hand, aperture));
+  return PolygonSet::UnionOf(PushGraspProfilePiecesOuter(hand, aperture));
 }
 
-regions::WorkspaceVolume SweptProfileOuter(const PolygonSet& profile_in_hand, const HandPose& X_WH, double from,
-                                           double to, double z0, double z1) {
-  // Each convex piece swept along +y is the hull of its two ends.
+regions::WorkspaceVolume SweptAlongYOuter(const std::vector<PolygonSet>& convex_pieces_in_frame,
+                                          const geometry::RigidTransform2& X_WF, double from, double to, double z0,
+                                          double z1) {
   std::vector<PolygonSet> swept;
-  const geometry::RigidTransform2 X = X_WH.ToExact();
-  for (const geometry::PolygonWithHoles2d& piece : profile_in_hand.ToDoubles()) {
-    const PolygonSet polygon = PolygonSet::FromRing(piece.outer).ConvexHull();
-    swept.push_back(polygon.Translated({0, from}).Union(polygon.Translated({0, to})).ConvexHull().Transformed(X));
-  }
+  for (const PolygonSet& piece : convex_pieces_in_frame)
+    swept.push_back(piece.Translated({0, from}).Union(piece.Translated({0, to})).ConvexHull().Transformed(X_WF));
   return regions::WorkspaceVolume::Prism(PolygonSet::UnionOf(swept), z0, z1);
 }
 
@@ -159,32 +84,12 @@ ActionResult SearchGrasp(const ActionEnvironment& env, const std::string& object
     return result;
   }
 
-  // Directions ordered by the objects the hand's swept profile meets (fewest first, then angle).
+  // Directions ordered by the objects the hand's swept profile meets (fewest first).
   const double support_z = env.supports().at(object.support).z;
-  const std::vector<Vec2> u_points = Vertices(regions::FootprintVolumeOuter(object.shape, object.uncertainty));
-  std::vector<Disc> discs;
-  for (const ObjectState& other : env.objects()) {
-    if (other.name == object.name) continue;
-    const geometry::Box2d box = env.UncertaintyVolumeOf(other).Footprint().Bounds();
-    discs.push_back({(box.min + box.max) / 2, (box.max - box.min).norm() / 2});
-  }
-  struct Direction {
-    double angle;
-    int met;
-    double lowest;  ///< U's volume's lowest extent along the direction, from the estimate
-  };
-  std::vector<Direction> directions;
-  const double half_width = hand.palm_width / 2 + hand.finger_radius;
-  for (int k = 0; k < options.directions; ++k) {
-    const double angle = geometry::WrapAngle(2 * M_PI * k / options.directions);
-    const double lowest = LowestAlong(u_points, object.estimate, angle);
-    const double back_off = std::max(0.0, hand.finger_length + options.back_off_margin - lowest);
-    const int met = DiscsMet(discs, object.estimate, angle, half_width,
-                             -back_off - options.approach_distance - hand.wrist_length, hand.finger_length);
-    directions.push_back({angle, met, lowest});
-  }
-  std::stable_sort(directions.begin(), directions.end(),
-                   [](const Direction& a, const Direction& b) { return a.met < b.met; });
+  const std::vector<internal::Direction> directions = internal::OrderedDirections(
+      env, object, options.directions, hand.palm_width / 2 + hand.finger_radius,
+      hand.finger_length + options.back_off_margin + options.approach_distance + hand.wrist_length,
+      hand.finger_length + 0.1);
   // Direct grasps: the estimate at the middle depth of the direct-grasp region.
   std::vector<regions::InnerRegion<frames::Hand>> direct_regions;
   if (mode == GraspMode::kDirect)
@@ -197,21 +102,14 @@ ActionResult SearchGrasp(const ActionEnvironment& env, const std::string& object
   const double band_z0 = pushing_z - hand.finger_radius;
   const double band_z1 = pushing_z + hand.finger_radius + options.lift_height;
 
-  ActionStatus furthest = ActionStatus::kNotCapturable;
-  std::string furthest_reason =
+  internal::FailureLog log(
+      ActionStatus::kNotCapturable,
       mode == GraspMode::kPush
           ? "U is not inside C(a, d) for any direction, aperture and lateral offset within " +
                 Metres(options.max_push_distance)
-          : "U is not inside the direct-grasp region for any direction, aperture and lateral offset";
-  std::size_t best_penetrated = std::numeric_limits<std::size_t>::max();
-  const auto failed = [&](ActionStatus status, std::string why) {
-    if (Progress(status) > Progress(furthest)) {
-      furthest = status;
-      furthest_reason = std::move(why);
-    }
-  };
+          : "U is not inside the direct-grasp region for any direction, aperture and lateral offset");
   const auto make_action = [&](const HandPath& path, std::vector<regions::PosesAfterTravel<frames::World>> nu,
-                               const Direction& direction, double aperture, double offset, const Placement& placement,
+                               const internal::Direction& direction, double aperture, double offset, const Placement& placement,
                                const Contacts& contacts) {
     Action action;
     action.kind = ActionKind::kPushGrasp;
@@ -219,23 +117,16 @@ ActionResult SearchGrasp(const ActionEnvironment& env, const std::string& object
     action.trajectory = Timed(env, path.waypoints);
     action.stages = path.stages;
     action.nu = std::move(nu);
-    action.push = PushChoice{direction.angle, aperture, offset, placement.back_off, placement.distance, placement.X_WH};
+    action.push = PushChoice{direction.angle, aperture, offset, placement.back_off, placement.distance, placement.X_WH, {}};
     action.penetrated = contacts.penetrated;
     return action;
   };
-  const auto keep_candidate = [&](Action action) {
-    if (action.penetrated.size() < best_penetrated) {
-      best_penetrated = action.penetrated.size();
-      result.best_candidate = std::move(action);
-    }
-  };
-
-  for (const Direction& direction : directions) {
+  for (const internal::Direction& direction : directions) {
     const HandPose X_WH0 = HandFrame(object.estimate, direction.angle);
     bool direction_unreachable = false;
     for (std::size_t a = 0; a < apertures.size() && !direction_unreachable; ++a) {
       const double aperture = apertures[a];
-      const PolygonSet profile = PushGraspProfileOuter(hand, aperture);
+      const std::vector<PolygonSet> profile = PushGraspProfilePiecesOuter(hand, aperture);
       // The hand at offset 0: backed off until it clears Volume(o, U) (push-grasps), or with the
       // estimate at the middle depth of the direct-grasp region (direct grasps).
       double depth = 0;
@@ -249,11 +140,10 @@ ActionResult SearchGrasp(const ActionEnvironment& env, const std::string& object
           X_WH0 * geometry::Pose2<frames::Hand, frames::Hand>{0, mode == GraspMode::kPush ? -back_off : -depth, 0};
       // U in that frame: positions map exactly; lateral offsets only translate it.
       const regions::OuterRegion<frames::Hand> u_in_hand0 = object.uncertainty.ChangedFrame(X_WH_lateral0.Inverse());
-      for (double offset : LateralOffsets(aperture, options.lateral_step)) {
+      for (double offset : internal::LateralOffsets(0, -aperture, aperture, options.lateral_step)) {
         ++result.times.candidates;
-        const std::string where = "direction " +
-                                  std::to_string(static_cast<int>(std::lround(direction.angle * 180 / M_PI))) +
-                                  " deg, aperture " + Metres(aperture) + ", offset " + Metres(offset);
+        const std::string where =
+            internal::DirectionName(direction.angle) + ", aperture " + Metres(aperture) + ", offset " + Metres(offset);
         Clock::time_point start = Clock::now();
         Placement placement;
         placement.X_WH = X_WH_lateral0 * geometry::Pose2<frames::Hand, frames::Hand>{offset, 0, 0};
@@ -299,13 +189,13 @@ ActionResult SearchGrasp(const ActionEnvironment& env, const std::string& object
           if (path.Succeeded() && path.accepted) break;
         }
         if (!reached) {
-          failed(ActionStatus::kNoIk, where + ": " + path.reason);
+          log.Failed(ActionStatus::kNoIk, where + ": " + path.reason);
           // Nearby offsets and apertures need nearly the same arm poses.
           direction_unreachable = true;
           break;
         }
         if (contacts.static_hit) {
-          failed(ActionStatus::kCollidesWithAvoid, where + ": the arm meets the static scene");
+          log.Failed(ActionStatus::kCollidesWithAvoid, where + ": the arm meets the static scene");
           continue;
         }
         // The hand's pushing profile over approach and push (2.5D).
@@ -315,9 +205,9 @@ ActionResult SearchGrasp(const ActionEnvironment& env, const std::string& object
                        env.objects());
         result.times.collision_ms += MsSince(start);
         if (!contacts.Free()) {
-          failed(ActionStatus::kCollidesWithAvoid, where + ": the arm or the hand meets avoidVol");
+          log.Failed(ActionStatus::kCollidesWithAvoid, where + ": the arm or the hand meets avoidVol");
           // nu would only add to the penetrated objects.
-          keep_candidate(make_action(path, {{0.0, object.uncertainty}}, direction, aperture, offset, placement,
+          log.Candidate(make_action(path, {{0.0, object.uncertainty}}, direction, aperture, offset, placement,
                                      contacts));
           continue;
         }
@@ -336,7 +226,7 @@ ActionResult SearchGrasp(const ActionEnvironment& env, const std::string& object
         const bool in_goal = CertainlyInGoal(object, nu.back().region, support_z, goal);
         result.times.capture_ms += MsSince(start);
         if (!in_goal) {
-          failed(ActionStatus::kNotInGoal, where + ": nu's last region is not certainly inside G");
+          log.Failed(ActionStatus::kNotInGoal, where + ": nu's last region is not certainly inside G");
           continue;
         }
         start = Clock::now();
@@ -350,12 +240,12 @@ ActionResult SearchGrasp(const ActionEnvironment& env, const std::string& object
           result.action = std::move(action);
           return result;
         }
-        failed(ActionStatus::kCollidesWithAvoid, where + ": Volume(o, nu) meets avoidVol");
-        keep_candidate(std::move(action));
+        log.Failed(ActionStatus::kCollidesWithAvoid, where + ": Volume(o, nu) meets avoidVol");
+        log.Candidate(std::move(action));
       }
     }
   }
-  result.Fail(furthest, furthest_reason);
+  log.Into(result);
   return result;
 }
 

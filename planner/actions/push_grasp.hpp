@@ -21,6 +21,7 @@
 /// The first candidate passing every test is returned.
 
 #include <string>
+#include <vector>
 
 #include "planner/actions/action.hpp"
 #include "planner/actions/environment.hpp"
@@ -39,14 +40,24 @@ ActionResult PushGrasp(const ActionEnvironment& env, const std::string& object, 
 ActionResult DirectGrasp(const ActionEnvironment& env, const std::string& object, const GoalSpec& goal,
                          const regions::WorkspaceVolume& avoid);
 
-/// The hand's pushing profile at `aperture` as an outer polygon in the hand frame (palm, fingers:
-/// each rounded segment's circumscribed hull).
+/// The hand's pushing profile at `aperture` as outer convex pieces in the hand frame (palm,
+/// fingers: each rounded segment's circumscribed hull).
+std::vector<geometry::PolygonSet> PushGraspProfilePiecesOuter(const mechanics::HandGeometry& hand, double aperture);
+/// Their union.
 geometry::PolygonSet PushGraspProfileOuter(const mechanics::HandGeometry& hand, double aperture);
 
-/// The profile swept from the hand frame X_WH along its +y over [from, to] (m of travel), as a
-/// 2.5D volume over [z0, z1] (outer).
-regions::WorkspaceVolume SweptProfileOuter(const geometry::PolygonSet& profile_in_hand,
-                                           const geometry::Pose2<frames::World, frames::Hand>& X_WH, double from,
-                                           double to, double z0, double z1);
+/// Convex pieces given in a frame F, swept along F's +y over [from, to] (m of travel) and placed
+/// in the world by X_WF, as a 2.5D volume over [z0, z1]: each piece's sweep is the hull of its
+/// two ends (exact for convex pieces).
+regions::WorkspaceVolume SweptAlongYOuter(const std::vector<geometry::PolygonSet>& convex_pieces_in_frame,
+                                          const geometry::RigidTransform2& X_WF, double from, double to, double z0,
+                                          double z1);
+
+/// The hand's profile pieces swept from the hand frame X_WH along its +y over [from, to].
+inline regions::WorkspaceVolume SweptProfileOuter(const std::vector<geometry::PolygonSet>& pieces_in_hand,
+                                                  const geometry::Pose2<frames::World, frames::Hand>& X_WH,
+                                                  double from, double to, double z0, double z1) {
+  return SweptAlongYOuter(pieces_in_hand, X_WH.ToExact(), from, to, z0, z1);
+}
 
 }  // namespace pushgrasp::planner

@@ -6,7 +6,8 @@
 
 namespace pushgrasp::planner {
 
-ActionEnvironment MakeActionEnvironment(const Scene& scene, const LoadedRobot& robot, ActionOptions options) {
+ActionEnvironment MakeActionEnvironment(const Scene& scene, const LoadedRobot& robot, ActionOptions options,
+                                        std::shared_ptr<regions::CaptureLibrary> captures) {
   if (!scene.robot) throw std::invalid_argument("scene '" + scene.name + "' has no robot section");
   robot::Arm arm(robot.model, robot.chain, scene.robot->base);
   std::vector<regions::SupportSurface> supports;
@@ -30,8 +31,8 @@ ActionEnvironment MakeActionEnvironment(const Scene& scene, const LoadedRobot& r
     object.movable = scene_object.movable;
     objects.push_back(std::move(object));
   }
-  return ActionEnvironment(std::move(arm), robot.hand, 3.0, std::move(supports), std::move(statics),
-                           std::move(objects), std::move(options));
+  return ActionEnvironment(std::move(arm), robot.hand, robot.payload(), std::move(supports), std::move(statics),
+                           std::move(objects), std::move(options), std::move(captures));
 }
 
 GoalSpec StableGoal(const ActionEnvironment& env) { return GoalSpec{env.supports(), {}}; }

@@ -8,8 +8,10 @@
 
 namespace pushgrasp::planner {
 
-/// Throws std::invalid_argument if the scene has no robot section.
-ActionEnvironment MakeActionEnvironment(const Scene& scene, const LoadedRobot& robot, ActionOptions options = {});
+/// Throws std::invalid_argument if the scene has no robot section. `captures`: as in
+/// ActionEnvironment's constructor (null: memory only).
+ActionEnvironment MakeActionEnvironment(const Scene& scene, const LoadedRobot& robot, ActionOptions options = {},
+                                        std::shared_ptr<regions::CaptureLibrary> captures = nullptr);
 
 /// G for moving `object` with nothing else placed: StablePoses on every support, NGR empty.
 GoalSpec StableGoal(const ActionEnvironment& env);

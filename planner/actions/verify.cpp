@@ -105,7 +105,7 @@ void VerifyPushGrasp(const ActionEnvironment& env, const Action& action, const G
   const Eigen::Vector3d p0 = env.arm().ToolPose(action.trajectory.front().q).translation();
   const double approach = (p0 - Eigen::Vector3d(X_WH.x, X_WH.y, pushing_z)).norm();
   const regions::WorkspaceVolume profile =
-      SweptProfileOuter(PushGraspProfileOuter(env.hand(), push.aperture), X_WH, -approach, push.distance,
+      SweptProfileOuter(PushGraspProfilePiecesOuter(env.hand(), push.aperture), X_WH, -approach, push.distance,
                         pushing_z - r, pushing_z + r + env.options().lift_height);
   for (const regions::HeightBand& band : profile.bands())
     if (avoid.Penetrates(band.area, band.z0, band.z1)) problems.push_back("the hand's pushing profile meets avoidVol");
