@@ -95,10 +95,16 @@ target_compile_definitions(planner_unit_tests PRIVATE
   PUSHGRASP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   PUSHGRASP_VERSION="${PROJECT_VERSION}")
 
-# The action library on small scenes with known answers, each through the re-check function.
+# The action library on small scenes with known answers, each through the re-check function, and
+# its actions against the forward simulator (1,000 starts in U per action; the sanitizer build
+# simulates fewer).
+if(PUSHGRASP_SANITIZE)
+  set(PUSHGRASP_ACTION_SIM_ENV "PUSHGRASP_ACTION_SIM_SAMPLES=100")
+endif()
 pushgrasp_test(action_tests
-  SOURCES unit/planner/actions/push_grasp_test.cpp
-  LIBS pushgrasp::planner pushgrasp::planner_io)
+  SOURCES unit/planner/actions/push_grasp_test.cpp unit/planner/actions/action_simulation_test.cpp
+  LIBS pushgrasp::planner pushgrasp::planner_io
+  ENV ${PUSHGRASP_ACTION_SIM_ENV})
 target_compile_definitions(action_tests PRIVATE
   PUSHGRASP_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
   PUSHGRASP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
