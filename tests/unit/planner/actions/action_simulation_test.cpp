@@ -51,10 +51,9 @@ const std::string kData = PUSHGRASP_SOURCE_DATA_DIR;
 const std::string kTestData = PUSHGRASP_TEST_DATA_DIR;
 
 /// The simulator's step error at its default 0.1 mm step (its convergence test bounds it by
-/// 0.1 mm): cylinder capture regions are closed forms that reach the model's exact boundary, so
-/// a start on that boundary is captured by the simulator up to this much later (the allowance
-/// capture_soundness_test.cpp makes for the same regions). Push-grasps are simulated this much
-/// past d, and their capture travels are reported.
+/// 0.1 mm; capture_soundness_test.cpp allows it for cylinder regions, closed forms that reach
+/// the model's exact boundary). Push-grasps are simulated this much past d so that a failure
+/// says whether a start was captured just after d, but must be captured by d: no allowance.
 constexpr double kSimulatorError = 1e-4;
 
 int Samples() {
@@ -83,13 +82,13 @@ struct SceneCase {
 /// What simulating an action's starts found.
 struct StartsReport {
   int simulated = 0;
-  /// Push-grasps: not captured within d (+ kSimulatorError). Sweeps: not touched within d, or
-  /// lost (escaped, jammed) before its end.
+  /// Push-grasps: not captured within d. Sweeps: not touched within d, or lost (escaped,
+  /// jammed) before its end.
   int failed_outcome = 0;
   int nu_checks = 0;     ///< poses checked against nu's regions (every start, every sampled travel)
   int outside_nu = 0;    ///< of those, outside nu[k]
   int outside_last = 0;  ///< end poses (at travel d) outside nu.back()
-  int captured_after_d = 0;       ///< push-grasps: captured in (d, d + kSimulatorError]
+  int captured_after_d = 0;       ///< push-grasps: captured in (d, d + kSimulatorError] (failures)
   double max_capture_travel = 0;  ///< push-grasps: the latest capture, m
   std::string first_failure;      ///< the first failing start, its parameters and the check
 };
@@ -135,7 +134,12 @@ std::string Show(const Pose& X) {
 
 enum class Expect { kCaptured, kSwept };
 
-/// Samples `samples` starts in the true U of the action's object (uniform in the ellipsoid,
+/// Where starts and parameters come from: uniform in U with parameters uniform in the ranges,
+/// or on U's surface (pulled in by testing::kShrink, so true members) at the ranges' extremes in
+/// turn (PushParameterRanges::Extremes), where a capture region is hardest to satisfy.
+enum class Starts { kInside, kBoundaryAtExtremes };
+
+/// Samples `samples` starts in the true U of the action's object (as `starts` says;
 /// InUncertaintyEllipsoid checked), expresses each in the action's frame F at the push's start
 /// (X_FO = X_WF^-1 X_WO), simulates the push of distance d with `profile` at parameters drawn
 /// from the object's ranges (fixed 0.1 mm steps, the simulator's default), and checks the
@@ -144,26 +148,30 @@ enum class Expect { kCaptured, kSwept };
 template <class Frame>
 StartsReport SimulateStarts(const SceneCase& c, const Action& action, const geometry::Pose2<frames::World, Frame>& X_WF,
                             const geometry::Pose2<Frame, frames::Pusher>& X_FP, const PusherProfile& profile,
-                            Expect expect, int samples, std::uint64_t seed) {
+                            Expect expect, Starts starts, int samples, std::uint64_t seed) {
   StartsReport report;
   const ObjectState& object = c.env.Object(action.object);
   const SceneObject& scene_object = c.Object(action.object);
   const regions::UncertaintyOptions u_options = c.scene.options.Uncertainty();
   const double d = action.push->distance;
   const double max_travel = expect == Expect::kCaptured ? d + kSimulatorError : d;
+  const std::vector<PushParameters> extremes = object.ranges.Extremes();
   std::mt19937_64 rng(seed);
   const auto fail = [&](int& counter, const std::string& why) {
     if (counter++ == 0 && report.first_failure.empty()) report.first_failure = why;
   };
   for (int n = 0; n < samples; ++n) {
-    const Eigen::Vector3d q = testing::PoseInEllipsoid(rng, object.shape, scene_object.estimate, u_options);
+    const Eigen::Vector3d q =
+        starts == Starts::kInside ? testing::PoseInEllipsoid(rng, object.shape, scene_object.estimate, u_options)
+                                  : testing::PoseOnEllipsoid(rng, object.shape, scene_object.estimate, u_options);
     if (!regions::InUncertaintyEllipsoid(object.shape, scene_object.estimate, u_options, q.x(), q.y(), q.z())) {
       ADD_FAILURE() << "sampler: " << q.transpose() << " is not in U";
       continue;
     }
     const geometry::Pose2<frames::World, frames::Object> X_WO{q.x(), q.y(), q.z()};
     const geometry::Pose2<frames::Pusher, frames::Object> X_PO = X_FP.Inverse() * (X_WF.Inverse() * X_WO);
-    const PushParameters params = SampleParameters(rng, object.ranges);
+    const PushParameters params = starts == Starts::kInside ? SampleParameters(rng, object.ranges)
+                                                            : extremes[static_cast<std::size_t>(n) % extremes.size()];
     SimulationOptions options;
     options.max_travel = max_travel;
     const SimulationResult r = mechanics::SimulatePush(object.shape, {0, X_PO.x, X_PO.y, X_PO.theta}, profile, params,
@@ -176,11 +184,12 @@ StartsReport SimulateStarts(const SceneCase& c, const Action& action, const geom
           << ToString(r.outcome) << " at travel " << r.final_pose.travel << ", first contact at "
           << r.first_contact_travel << ", push distance d " << d;
     if (expect == Expect::kCaptured) {
-      if (r.outcome != PushOutcome::kCaptured || r.capture_travel > max_travel) {
-        fail(report.failed_outcome, start.str() + ": not captured within d + " + std::to_string(kSimulatorError));
-      } else {
+      if (r.outcome == PushOutcome::kCaptured) {
         report.max_capture_travel = std::max(report.max_capture_travel, r.capture_travel);
         report.captured_after_d += r.capture_travel > d;
+      }
+      if (r.outcome != PushOutcome::kCaptured || r.capture_travel > d) {
+        fail(report.failed_outcome, start.str() + ": not captured within d");
       }
     } else if (r.outcome != PushOutcome::kMaxTravel || r.first_contact_travel > d) {
       fail(report.failed_outcome, start.str() + ": not touched within d and still pushed at its end");
@@ -206,9 +215,10 @@ StartsReport SimulateStarts(const SceneCase& c, const Action& action, const geom
 
 /// A push-grasp's starts (SimulateStarts): the hand frame H at the push's start is
 /// PushChoice::hand_start, the profile HandGeometry::PushGraspProfile at the chosen aperture.
-StartsReport SimulatePushGraspStarts(const SceneCase& c, const Action& action, int samples, std::uint64_t seed = 1) {
+StartsReport SimulatePushGraspStarts(const SceneCase& c, const Action& action, int samples,
+                                     Starts starts = Starts::kInside, std::uint64_t seed = 1) {
   return SimulateStarts(c, action, action.push->hand_start, regions::kX_HP_PushGrasp,
-                        c.env.hand().PushGraspProfile(action.push->aperture), Expect::kCaptured, samples, seed);
+                        c.env.hand().PushGraspProfile(action.push->aperture), Expect::kCaptured, starts, samples, seed);
 }
 
 /// A sweep's starts (SimulateStarts), each touched within d and still pushed at its end.
@@ -217,11 +227,12 @@ StartsReport SimulatePushGraspStarts(const SceneCase& c, const Action& action, i
 /// surface's flat front on y = 0), reinterpreted here component by component; nu[k] is the
 /// region at travel s in the world with S moved by s along its +y. The profile is
 /// HandGeometry::SweepProfile at the chosen aperture (in S it does not depend on the aperture).
-StartsReport SimulateSweepStarts(const SceneCase& c, const Action& action, int samples, std::uint64_t seed = 2) {
+StartsReport SimulateSweepStarts(const SceneCase& c, const Action& action, int samples,
+                                 Starts starts = Starts::kInside, std::uint64_t seed = 2) {
   const geometry::Pose2<frames::World, frames::Hand>& X_WH = action.push->hand_start;
   const geometry::Pose2<frames::World, frames::Sweep> X_WS{X_WH.x, X_WH.y, X_WH.theta};
   return SimulateStarts(c, action, X_WS, regions::kX_SP_Sweep, c.env.hand().SweepProfile(action.push->aperture),
-                        Expect::kSwept, samples, seed);
+                        Expect::kSwept, starts, samples, seed);
 }
 
 /// nu is usable: samples from travel 0 to d, the last at d.
@@ -242,7 +253,8 @@ void ExpectEveryStartAsPromised(const StartsReport& r, const Action& action, int
   EXPECT_EQ(r.outside_nu, 0) << r.first_failure;
   EXPECT_EQ(r.outside_last, 0) << r.first_failure;
   std::cout << "[ simulated ] " << r.simulated << " starts, d " << action.push->distance << " m, aperture "
-            << action.push->aperture << " m, direction " << action.push->direction << " rad, " << action.nu.size()
+            << action.push->aperture << " m, direction " << action.push->direction << " rad, lateral offset "
+            << action.push->lateral_offset << " m, " << action.nu.size()
             << " nu samples";
   if (r.max_capture_travel > 0) {
     std::cout << "; latest capture at " << r.max_capture_travel << " m (" << r.captured_after_d << " after d)";
@@ -268,11 +280,11 @@ class SceneSimulationTest : public ::testing::Test {
   const SceneCase& Case() const { return *case_; }
   const ActionResult& PushGraspResult() const { return *push_grasp_; }
 
-  void CheckPushGrasp() const {
+  void CheckPushGrasp(Starts starts) const {
     ASSERT_TRUE(PushGraspResult().Succeeded()) << PushGraspResult().reason;
     const Action& action = *PushGraspResult().action;
     ASSERT_TRUE(NuSpansThePush(action));
-    ExpectEveryStartAsPromised(SimulatePushGraspStarts(Case(), action, Samples()), action, Samples());
+    ExpectEveryStartAsPromised(SimulatePushGraspStarts(Case(), action, Samples(), starts), action, Samples());
   }
 
   void CheckSweep() const {
@@ -311,9 +323,20 @@ using LoneCanSimulationTest = SceneSimulationTest<LoneCanScene>;
 using CanBoxBehindSimulationTest = SceneSimulationTest<CanBoxBehindScene>;
 using TabletopSimulationTest = SceneSimulationTest<TabletopScene>;
 
-TEST_F(LoneCanSimulationTest, PushGraspCapturesEveryStartInUWithPosesInsideNu) { CheckPushGrasp(); }
-TEST_F(CanBoxBehindSimulationTest, PushGraspCapturesEveryStartInUWithPosesInsideNu) { CheckPushGrasp(); }
-TEST_F(TabletopSimulationTest, PushGraspCapturesEveryStartInUWithPosesInsideNu) { CheckPushGrasp(); }
+TEST_F(LoneCanSimulationTest, PushGraspCapturesEveryStartInUWithPosesInsideNu) { CheckPushGrasp(Starts::kInside); }
+TEST_F(CanBoxBehindSimulationTest, PushGraspCapturesEveryStartInUWithPosesInsideNu) { CheckPushGrasp(Starts::kInside); }
+TEST_F(TabletopSimulationTest, PushGraspCapturesEveryStartInUWithPosesInsideNu) { CheckPushGrasp(Starts::kInside); }
+
+// The same on U's surface at the parameter extremes, where the push distance is decided.
+TEST_F(LoneCanSimulationTest, PushGraspCapturesEveryStartOnUsBoundaryAtTheExtremes) {
+  CheckPushGrasp(Starts::kBoundaryAtExtremes);
+}
+TEST_F(CanBoxBehindSimulationTest, PushGraspCapturesEveryStartOnUsBoundaryAtTheExtremes) {
+  CheckPushGrasp(Starts::kBoundaryAtExtremes);
+}
+TEST_F(TabletopSimulationTest, PushGraspCapturesEveryStartOnUsBoundaryAtTheExtremes) {
+  CheckPushGrasp(Starts::kBoundaryAtExtremes);
+}
 
 // The checks can fail: the same push-grasp stopped at half its distance leaves starts
 // uncaptured, and its end poses outside the full push's last nu region.
