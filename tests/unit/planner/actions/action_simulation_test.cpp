@@ -141,8 +141,8 @@ enum class Starts { kInside, kBoundaryAtExtremes };
 
 /// Samples `samples` starts in the true U of the action's object (as `starts` says;
 /// InUncertaintyEllipsoid checked), expresses each in the action's frame F at the push's start
-/// (X_FO = X_WF^-1 X_WO), simulates the push of distance d with `profile` at parameters drawn
-/// from the object's ranges (fixed 0.1 mm steps, the simulator's default), and checks the
+/// (X_FO = X_WF^-1 X_WO), simulates the push of distance d with `profile` at parameters of the
+/// object's ranges (fixed 0.1 mm steps, the simulator's default), and checks the
 /// outcome `expect` asks for, the pose at every travel of nu (in the world: X_WF (0, s, 0)
 /// X_FP X_PO(s)) inside nu[k], and the end pose inside nu.back(). Deterministic in `seed`.
 template <class Frame>
@@ -192,7 +192,7 @@ StartsReport SimulateStarts(const SceneCase& c, const Action& action, const geom
         fail(report.failed_outcome, start.str() + ": not captured within d");
       }
     } else if (r.outcome != PushOutcome::kMaxTravel || r.first_contact_travel > d) {
-      fail(report.failed_outcome, start.str() + ": not touched within d and still pushed at its end");
+      fail(report.failed_outcome, start.str() + ": not both touched within d and still pushed at its end");
     }
     const auto world_at = [&](double s) {
       return X_WF * geometry::Pose2<Frame, Frame>{0, s, 0} * X_FP * PoseAt(r, s).X_PO();
