@@ -11,6 +11,7 @@ add_library(pushgrasp_cli
   pushgrasp/robot_command.cpp
   pushgrasp/capture_cache.cpp
   pushgrasp/precompute_command.cpp
+  pushgrasp/grasp_command.cpp
 )
 target_link_libraries(pushgrasp_cli
   PUBLIC pushgrasp::planner pushgrasp::planner_io

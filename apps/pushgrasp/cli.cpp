@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "apps/pushgrasp/capture_command.hpp"
+#include "apps/pushgrasp/grasp_command.hpp"
 #include "apps/pushgrasp/output.hpp"
 #include "apps/pushgrasp/precompute_command.hpp"
 #include "apps/pushgrasp/regions_command.hpp"
@@ -28,6 +29,7 @@ constexpr AddCommand kCommands[] = {
     AddCaptureCommand,
     AddRobotCommand,
     AddPrecomputeCommand,
+    AddGraspCommand,
 };
 
 /// Prints a command-line or output problem the way file diagnostics are printed.

@@ -1,0 +1,469 @@
+#include "apps/pushgrasp/grasp_command.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <vector>
+
+#include "apps/pushgrasp/arguments.hpp"
+#include "apps/pushgrasp/cli.hpp"
+#include "apps/pushgrasp/drawing.hpp"
+#include "geometry/errors/diagnostics.hpp"
+#include "geometry/svg.hpp"
+#include "planner/actions/push_grasp.hpp"
+#include "planner/actions/scene_environment.hpp"
+#include "planner/actions/verify.hpp"
+#include "planner/io/robot_file.hpp"
+#include "planner/io/scene_file.hpp"
+#include "robot/trajectory_checks.hpp"
+
+namespace pushgrasp::apps {
+
+namespace {
+
+using geometry::PolygonSet;
+using geometry::SvgStyle;
+using geometry::Vec2;
+using planner::Action;
+using planner::ActionEnvironment;
+using planner::ActionResult;
+using HandPose = geometry::Pose2<geometry::frames::World, geometry::frames::Hand>;
+using Clock = std::chrono::steady_clock;
+
+constexpr double kPictureWidthPx = 900.0;
+constexpr double kPictureMargin = 0.05;
+/// The arm's swept footprint is drawn from dense configurations this far apart (m of the arm's
+/// fastest point): an outer bound dilated by half of it, coarser than the planner's checks
+/// (ActionOptions::max_check_motion) because it is only drawn.
+constexpr double kFootprintMotion = 0.02;
+
+double MsSince(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+double Degrees(double radians) { return radians * 180 / M_PI; }
+
+/// The hand frame at capture: the push's start moved by d along the push direction (+y).
+HandPose HandAtCapture(const planner::PushChoice& push) {
+  return push.hand_start * geometry::Pose2<geometry::frames::Hand, geometry::frames::Hand>{0, push.distance, 0};
+}
+
+/// `set` (hand frame) drawn in the world at X_WH: its double vertices mapped one by one.
+std::vector<geometry::PolygonWithHoles2d> InWorld(const PolygonSet& set, const HandPose& X_WH) {
+  std::vector<geometry::PolygonWithHoles2d> polygons = set.ToDoubles();
+  for (geometry::PolygonWithHoles2d& polygon : polygons) {
+    for (Vec2& p : polygon.outer) p = X_WH * p;
+    for (geometry::Ring2d& hole : polygon.holes)
+      for (Vec2& p : hole) p = X_WH * p;
+  }
+  return polygons;
+}
+
+/// The region that decided the grasp, in the world: C(a, d) (push-grasps) or the direct-grasp
+/// region (direct grasps), moved from the hand frame to the push's start. Inner bounds.
+regions::InnerRegion<geometry::frames::World> CaptureRegionInWorld(const ActionEnvironment& env, const Action& action,
+                                                                   bool direct) {
+  const planner::ObjectState& object = env.Object(action.object);
+  const planner::PushChoice& push = *action.push;
+  const regions::InnerRegion<geometry::frames::Hand> in_hand =
+      direct ? regions::DirectGraspRegionInner(object.shape, env.hand(), push.aperture)
+             : env.PushGraspCaptureOf(object, push.aperture).Region(push.distance).region;
+  return in_hand.ChangedFrame(push.hand_start);
+}
+
+/// The arm's swept footprint over tau (robot::SweptVolumeOuter, one band over the whole
+/// workspace height, seen from above): an outer bound.
+PolygonSet SweptFootprint(const ActionEnvironment& env, const Action& action) {
+  std::vector<Eigen::VectorXd> waypoints;
+  for (const planner::TimedConfiguration& c : action.trajectory) waypoints.push_back(c.q);
+  if (waypoints.empty()) return PolygonSet();
+  const double base_z = env.arm().base().translation().z();
+  double low = base_z;
+  for (const regions::SupportSurface& support : env.supports()) low = std::min(low, support.z);
+  std::vector<PolygonSet> areas;
+  for (robot::VolumeSlab& slab : robot::SweptVolumeOuter(env.arm(), waypoints, kFootprintMotion,
+                                                          {low - 2.0, base_z + 3.0}))
+    areas.push_back(std::move(slab.area));
+  return PolygonSet::UnionOf(areas);
+}
+
+/// Everything one run computed, for the summary, the JSON and the picture.
+struct GraspRun {
+  planner::Scene scene;
+  std::string object;
+  bool direct = false;
+  const ActionEnvironment* env = nullptr;
+  ActionResult result;
+  double search_ms = 0;
+  double verify_ms = 0;
+  /// The drawn action (the one found, else the best candidate, if any), with its capture region
+  /// in the world and the arm's swept footprint.
+  const Action* drawn = nullptr;
+  std::optional<regions::InnerRegion<geometry::frames::World>> capture_world;
+  PolygonSet footprint;
+  double footprint_ms = 0;
+};
+
+// ---- JSON ----
+
+Json PoseJson(const HandPose& X_WH) { return {{"x", X_WH.x}, {"y", X_WH.y}, {"theta", X_WH.theta}}; }
+
+Json ActionJson(const GraspRun& run, const Action& action) {
+  const ActionEnvironment& env = *run.env;
+  Json json = {{"kind", run.direct ? "direct-grasp" : planner::ToString(action.kind)}, {"object", action.object}};
+  if (action.push) {
+    const planner::PushChoice& p = *action.push;
+    json["push"] = {{"direction_rad", p.direction},
+                    {"direction_deg", Degrees(p.direction)},
+                    {"aperture_m", p.aperture},
+                    {"lateral_offset_m", p.lateral_offset},
+                    {"back_off_m", p.back_off},
+                    {"distance_m", p.distance},
+                    {"hand_start", PoseJson(p.hand_start)},
+                    {"hand_at_capture", PoseJson(HandAtCapture(p))},
+                    {"pushing_height_m", env.PushingHeight(env.Object(action.object).support)}};
+  }
+  const std::vector<std::string>& names = env.arm().chain().JointNames();
+  Json waypoints = Json::array();
+  for (const planner::TimedConfiguration& c : action.trajectory) {
+    waypoints.push_back({{"time", c.time}, {"q", std::vector<double>(c.q.data(), c.q.data() + c.q.size())}});
+  }
+  json["trajectory"] = {{"joint_names", names},
+                        {"waypoints", action.trajectory.size()},
+                        {"duration_s", action.trajectory.empty() ? 0.0 : action.trajectory.back().time},
+                        {"configurations", std::move(waypoints)}};
+  Json stages = Json::array();
+  for (const planner::TrajectoryStage& s : action.stages) {
+    stages.push_back({{"name", s.name}, {"first", s.first}, {"last", s.last}});
+  }
+  json["stages"] = std::move(stages);
+  Json nu = Json::array();
+  for (const auto& sample : action.nu) nu.push_back({{"travel_m", sample.travel}, {"region", RegionJson(sample.region)}});
+  json["nu"] = std::move(nu);
+  json["penetrated"] = action.penetrated;
+  return json;
+}
+
+Json GraspJson(const GraspRun& run) {
+  const ActionEnvironment& env = *run.env;
+  const ActionResult& r = run.result;
+  Json objects = Json::array();
+  for (const planner::ObjectState& o : env.objects()) {
+    Json bands = Json::array();
+    for (const regions::HeightBand& band : env.UncertaintyVolumeOf(o).bands()) {
+      bands.push_back({{"z", {band.z0, band.z1}}, {"polygons", PolygonsJson(band.area)}});
+    }
+    objects.push_back({{"name", o.name},
+                       {"shape", o.shape.Describe()},
+                       {"estimate", {o.estimate.x(), o.estimate.y()}},
+                       {"movable", o.movable},
+                       {"uncertainty", RegionJson(o.uncertainty)},
+                       {"volume", {{"bound", "outer"}, {"bands", std::move(bands)}}}});
+  }
+  Json avoid = Json::array();
+  for (const planner::ObjectState& o : env.objects())
+    if (o.name != run.object) avoid.push_back(o.name);
+  Json supports = Json::array();
+  for (const regions::SupportSurface& s : env.supports()) {
+    supports.push_back({{"z", s.z}, {"polygons", PolygonsJson(s.area)}});
+  }
+  const planner::StageTimes& t = r.times;
+  Json json = {
+      {"scene", run.scene.name},
+      {"file", run.scene.file},
+      {"robot", run.scene.robot->description},
+      {"object", run.object},
+      {"search", run.direct ? "direct-grasp" : "push-grasp"},
+      {"avoid", {{"description", "the other objects' Volume(i, U(i))"}, {"objects", std::move(avoid)}}},
+      {"goal", "StablePoses(o) on every support, NGR empty"},
+      {"found", r.Succeeded()},
+      {"status", planner::ToString(r.status)},
+      {"reason", r.reason},
+      {"verified", r.Succeeded() ? Json(true) : Json(nullptr)},
+      {"times_ms",
+       {{"search", run.search_ms},
+        {"ordering", t.ordering_ms},
+        {"capture_tests", t.capture_ms},
+        {"ik", t.ik_ms},
+        {"collision_checks", t.collision_ms},
+        {"planning", t.planning_ms},
+        {"verify", run.verify_ms}}},
+      {"times_note", "ik includes the arm's collision checks of its paths, which collision_checks counts too"},
+      {"candidates_tried", t.candidates},
+      {"action", r.action ? ActionJson(run, *r.action) : Json(nullptr)},
+      // Only for a failure: on success the search may have kept an earlier candidate, which says nothing.
+      {"best_candidate", !r.Succeeded() && r.best_candidate ? ActionJson(run, *r.best_candidate) : Json(nullptr)},
+      {"capture_region",
+       run.capture_world ? Json{{"of", r.Succeeded() ? "action" : "best_candidate"},
+                                {"what", run.direct ? "the direct-grasp region at the hand's start (world)"
+                                                    : "C(a, d) at the hand's start (world)"},
+                                {"region", RegionJson(*run.capture_world)}}
+                         : Json(nullptr)},
+      {"supports", std::move(supports)},
+      {"objects", std::move(objects)},
+  };
+  return json;
+}
+
+// ---- SVG ----
+
+geometry::SvgDocument DrawGrasp(const GraspRun& run) {
+  const ActionEnvironment& env = *run.env;
+  geometry::SvgDocument svg(kPictureWidthPx, kPictureMargin);
+  const SvgStyle support = Style("#f2efe6", 1.0, "#8c7b5a", 1.0);
+  const SvgStyle obstacle = Style("#969696", 0.8, "#404040", 1.0);
+  const SvgStyle volume = Style("#bdbdbd", 0.35, "#969696", 0.8);
+  const SvgStyle other = Style("#bdbdbd", 0.9, "#525252", 1.0);
+  const SvgStyle penetrated = Style("#d62728", 0.45, "#7f0000", 1.4);
+  const SvgStyle footprint = Style("#9ecae1", 0.35, "#4292c6", 0.8);
+  const SvgStyle capture = Style("#2ca02c", 0.3, "#1b6e1b", 1.2);
+  const SvgStyle uncertainty = Style("#ff7f0e", 0.45, "#a05000", 1.2);
+  const SvgStyle nu = Style("none", 1.0, "#9467bd", 0.8, "3 2");
+  const SvgStyle nu_last = Style("#9467bd", 0.6, "#3f007d", 1.6);
+  const SvgStyle hand_start = Style("#d9d9d9", 0.9, "#333333", 1.2);
+  const SvgStyle hand_capture = Style("none", 1.0, "#333333", 1.2, "5 3");
+  const SvgStyle arrow = Style("none", 1.0, "#333333", 1.6);
+
+  for (const regions::SupportSurface& s : env.supports()) svg.AddPolygons(s.area.ToDoubles(), support);
+  for (const planner::SceneObstacle& o : run.scene.obstacles) {
+    std::vector<Vec2> projected;
+    for (const geometry::Vec3& v : o.mesh.vertices) projected.push_back(v.head<2>());
+    svg.AddPolygons(PolygonSet::ConvexHullOf(projected).ToDoubles(), obstacle);
+  }
+  const Action* action = run.drawn;
+  if (action) svg.AddPolygons(run.footprint.ToDoubles(), footprint);
+  for (const planner::ObjectState& o : env.objects()) {
+    if (o.name == run.object) continue;
+    const bool hit = action && std::find(action->penetrated.begin(), action->penetrated.end(), o.name) !=
+                                   action->penetrated.end();
+    svg.AddPolygons(env.UncertaintyVolumeOf(o).Footprint().ToDoubles(), hit ? penetrated : volume);
+  }
+  // Every object at its estimate, over the volumes.
+  for (const planner::SceneObject& o : run.scene.objects) {
+    if (o.name == run.object) continue;
+    DrawObject(o.shape, o.estimate.x, o.estimate.y, o.estimate.theta, other, svg);
+  }
+  const planner::ObjectState& object = env.Object(run.object);
+  svg.AddPolygons(env.UncertaintyVolumeOf(object).Footprint().ToDoubles(), volume);
+  if (run.capture_world) svg.AddPolygons(run.capture_world->Untyped().Projection().ToDoubles(), capture);
+  svg.AddPolygons(object.uncertainty.Untyped().Projection().ToDoubles(), uncertainty);
+  if (action) {
+    for (std::size_t k = 1; k < action->nu.size(); ++k) {
+      const bool last = k + 1 == action->nu.size();
+      svg.AddPolygons(action->nu[k].region.Untyped().Projection().ToDoubles(), last ? nu_last : nu);
+    }
+  }
+  const planner::SceneObject& scene_object = *std::find_if(
+      run.scene.objects.begin(), run.scene.objects.end(), [&](const planner::SceneObject& o) { return o.name == run.object; });
+  DrawObject(scene_object.shape, scene_object.estimate.x, scene_object.estimate.y, scene_object.estimate.theta,
+             Style("none", 1.0, "#a05000", 1.2), svg);
+  if (action && action->push) {
+    const planner::PushChoice& p = *action->push;
+    const PolygonSet profile = planner::PushGraspProfileOuter(env.hand(), p.aperture);
+    svg.AddPolygons(InWorld(profile, p.hand_start), hand_start);
+    if (p.distance > 0) {
+      svg.AddPolygons(InWorld(profile, HandAtCapture(p)), hand_capture);
+      const Vec2 from = p.hand_start.Translation(), to = HandAtCapture(p).Translation();
+      svg.AddPolyline({from, to}, arrow, false);
+      const Vec2 v(std::cos(p.direction), std::sin(p.direction)), n(-v.y(), v.x());
+      const double head = 0.012;
+      svg.AddPolygons({{{to, to - head * v + 0.4 * head * n, to - head * v - 0.4 * head * n}, {}}},
+                      Style("#333333", 1.0, "#333333", 1.0));
+    }
+  }
+
+  const bool found = run.result.Succeeded();
+  const std::string what = run.direct ? "direct grasp" : "push-grasp";
+  int rows = 0;
+  const auto legend = [&](const std::string& label, const SvgStyle& style) {
+    svg.AddLegendEntry(label, style);
+    ++rows;
+  };
+  legend("U of '" + run.object + "' (outer; positions of its centre)", uncertainty);
+  legend("Volume(i, U(i)) of every object (outer), objects at their estimates", volume);
+  if (action) {
+    const planner::PushChoice& p = *action->push;
+    legend("hand at the push's start: " + Fixed(Degrees(p.direction), 0) + " deg, aperture " + General(p.aperture) +
+               " m, offset " + General(p.lateral_offset) + " m",
+           hand_start);
+    if (p.distance > 0) legend("hand at capture, after pushing d = " + General(p.distance) + " m", hand_capture);
+    legend(std::string(run.direct ? "direct-grasp region" : "capture region C(a, d)") +
+               " at the hand's start (inner)",
+           capture);
+    if (action->nu.size() > 1) {
+      legend("nu: U during the push (outer)", nu);
+      legend("nu's last region, inside G", nu_last);
+    }
+    legend("the arm's swept footprint over tau (outer)", footprint);
+    if (!action->penetrated.empty()) legend("penetrated by the best candidate", penetrated);
+  }
+  ReserveLegendBand(rows, kPictureWidthPx, kPictureMargin, svg);
+  std::string title = run.scene.name + ": " + what + " of '" + run.object + "' ";
+  if (found) {
+    title += "found (" + Fixed(run.search_ms / 1000, 1) + " s)";
+  } else {
+    title += "not found: " + planner::ToString(run.result.status) + (action ? " (best candidate drawn)" : "");
+  }
+  svg.SetTitle(title);
+  return svg;
+}
+
+// ---- Summary ----
+
+std::string Names(const std::vector<std::string>& names) {
+  std::string s;
+  for (const std::string& n : names) s += (s.empty() ? "" : ", ") + n;
+  return s;
+}
+
+void PrintAction(const GraspRun& run, const Action& action, std::ostream& out) {
+  const planner::PushChoice& p = *action.push;
+  const auto row = [&](const std::string& name, const std::string& value) {
+    out << "  " << name << std::string(name.size() < 16 ? 16 - name.size() : 1, ' ') << value << "\n";
+  };
+  row("direction", Fixed(Degrees(p.direction), 1) + " deg");
+  row("aperture", Fixed(p.aperture, 3) + " m");
+  row("lateral offset", Fixed(p.lateral_offset, 3) + " m");
+  row("back-off", Fixed(p.back_off, 3) + " m");
+  row("push distance", Fixed(p.distance, 3) + " m");
+  row("hand start", "(" + Fixed(p.hand_start.x, 3) + ", " + Fixed(p.hand_start.y, 3) + ") m, push along " +
+                        Fixed(Degrees(p.direction), 1) + " deg, at z = " +
+                        Fixed(run.env->PushingHeight(run.env->Object(action.object).support), 3) + " m");
+  row("trajectory", Count(static_cast<int>(action.trajectory.size()), "waypoint") + ", " +
+                        Fixed(action.trajectory.empty() ? 0.0 : action.trajectory.back().time, 2) + " s");
+  std::string stages;
+  for (const planner::TrajectoryStage& s : action.stages) {
+    stages += (stages.empty() ? "" : ", ") + s.name + " [" + std::to_string(s.first) + ", " + std::to_string(s.last) +
+              "]";
+  }
+  row("stages", stages);
+  row("nu", Count(static_cast<int>(action.nu.size()), "region") + " from U to the end of the push");
+  if (!action.penetrated.empty()) row("penetrates", Names(action.penetrated));
+}
+
+void PrintSummary(const GraspRun& run, std::ostream& out) {
+  const ActionResult& r = run.result;
+  const std::string what = run.direct ? "direct grasp" : "push-grasp";
+  const int others = static_cast<int>(run.env->objects().size()) - 1;
+  out << "scene '" << run.scene.name << "' (" << run.scene.file << "): " << what << " of '" << run.object
+      << "' with everything else left where it is (avoidVol: " << Count(others, "other object")
+      << "' Volume(i, U(i)); G: StablePoses on " << Count(static_cast<int>(run.env->supports().size()), "support")
+      << ")\n";
+  if (r.Succeeded()) {
+    out << "found: " << what << " of '" << run.object << "'\n";
+    PrintAction(run, *r.action, out);
+  } else {
+    out << "no " << what << " of '" << run.object << "': " << planner::ToString(r.status) << ": " << r.reason << "\n";
+    if (r.best_candidate) {
+      const Action& best = *r.best_candidate;
+      out << "best candidate (fewest penetrated objects): penetrates "
+          << Count(static_cast<int>(best.penetrated.size()), "object")
+          << (best.penetrated.empty() ? "" : " (" + Names(best.penetrated) + ")") << "\n";
+      PrintAction(run, best, out);
+    } else {
+      out << "no candidate got as far as a trajectory\n";
+    }
+  }
+  const planner::StageTimes& t = r.times;
+  out << "search: " << Fixed(run.search_ms, 0) << " ms; ordering " << Fixed(t.ordering_ms, 1) << " ms, capture tests "
+      << Fixed(t.capture_ms, 1) << " ms, IK " << Fixed(t.ik_ms, 1) << " ms (with the arm's checks of its paths), "
+      << "collision checks " << Fixed(t.collision_ms, 1) << " ms; " << Count(t.candidates, "candidate") << " tried\n";
+  if (r.Succeeded()) {
+    out << "verified: VerifyAction re-derived both postconditions (nu's last region inside G; tau and nu free of "
+           "avoidVol) ["
+        << Fixed(run.verify_ms, 0) << " ms]\n";
+  }
+  if (run.drawn) out << "arm's swept footprint drawn [" << Fixed(run.footprint_ms, 0) << " ms]\n";
+}
+
+}  // namespace
+
+CLI::App* RegisterGrasp(CLI::App& app, GraspArguments& args) {
+  CLI::App* grasp = app.add_subcommand(
+      "grasp", "Can this object be grasped now, with everything else left where it is? Push-grasp search; SVG + JSON.");
+  grasp->footer(
+      "Runs the action library's push-grasp (paper, section III-A) on the scene's robot: avoidVol is every other\n"
+      "object's Volume(i, U(i)), G is StablePoses on the supports. Prints the action (direction, aperture, lateral\n"
+      "offset, back-off, push distance, trajectory and its stages) with the search's time per stage, re-checks it with\n"
+      "VerifyAction, or says why there is none and which objects the best candidate would penetrate. The JSON holds\n"
+      "the trajectory (joint names, times, values), the hand's start and nu's regions; the SVG draws them. A box's\n"
+      "capture regions are traced during the search (a minute or more per aperture: the action library does not\n"
+      "read the capture cache); cylinders take seconds.\n"
+      "Example: pushgrasp grasp data/scenes/tabletop.yaml --svg out/grasp.svg\n\n"
+      "Exit codes: 0 a grasp was found; 1 none was found (the files say why), an internal error or an unwritable\n"
+      "output; 2 a bad scene, robot or arguments (nothing written).");
+  grasp->add_option("scene", args.scene, "scene file (YAML) with a robot section")
+      ->required()
+      ->type_name("SCENE.yaml")
+      ->check(FileName());
+  grasp->add_option("--object", args.object, "the object to grasp (default: the scene's goal object)")->type_name("NAME");
+  grasp->add_flag("--direct", args.direct, "a direct grasp (the pick-and-place baseline: no push) instead");
+  grasp->add_option("--json", args.json, "where to write the action, its trajectory and nu")
+      ->capture_default_str()
+      ->type_name("PATH");
+  grasp->add_option("--svg", args.svg, "where to write the top-down picture")->capture_default_str()->type_name("PATH");
+  return grasp;
+}
+
+int RunGrasp(const GraspArguments& args, std::ostream& out) {
+  CheckOutputPaths({{"--json", args.json}, {"--svg", args.svg}});
+  GraspRun run;
+  run.scene = planner::LoadScene(args.scene);
+  const planner::Scene& scene = run.scene;
+  run.direct = args.direct;
+  run.object = args.object.empty() ? scene.goal_object : args.object;
+  if (std::none_of(scene.objects.begin(), scene.objects.end(),
+                   [&](const planner::SceneObject& o) { return o.name == run.object; })) {
+    std::string names;
+    for (const planner::SceneObject& o : scene.objects) names += (names.empty() ? "" : ", ") + o.name;
+    throw UsageError("--object: no object '" + Printable(run.object) + "' in scene '" + scene.name + "' (objects: " +
+                     names + ")");
+  }
+  if (!scene.robot) throw UsageError("scene '" + scene.name + "' has no robot section: grasp needs the robot");
+  const planner::LoadedRobot robot = planner::LoadRobot(scene.robot->description);
+  const ActionEnvironment env = planner::MakeActionEnvironment(scene, robot);
+  run.env = &env;
+  const planner::GoalSpec goal = planner::StableGoal(env);
+  const regions::WorkspaceVolume avoid = planner::AllOtherObjects(env, run.object);
+
+  Clock::time_point start = Clock::now();
+  run.result = args.direct ? planner::DirectGrasp(env, run.object, goal, avoid)
+                           : planner::PushGrasp(env, run.object, goal, avoid);
+  run.search_ms = MsSince(start);
+  if (run.result.Succeeded()) {
+    start = Clock::now();
+    const planner::Verification verification = planner::VerifyAction(env, *run.result.action, goal, avoid);
+    run.verify_ms = MsSince(start);
+    if (!verification.Ok()) {
+      throw std::logic_error("VerifyAction refused the " + std::string(args.direct ? "direct grasp" : "push-grasp") +
+                             " the search returned: " + Names(verification.problems));
+    }
+  }
+  run.drawn = run.result.action ? &*run.result.action : run.result.best_candidate ? &*run.result.best_candidate : nullptr;
+  if (run.drawn && run.drawn->push) {
+    run.capture_world = CaptureRegionInWorld(env, *run.drawn, args.direct);
+    start = Clock::now();
+    run.footprint = SweptFootprint(env, *run.drawn);
+    run.footprint_ms = MsSince(start);
+  }
+
+  const std::vector<OutputFile> files = {{args.json, JsonFileText(GraspJson(run))},
+                                         {args.svg, DrawGrasp(run).ToString()}};
+  WriteFilesAtomically(files);
+  PrintSummary(run, out);
+  PrintWritten(files, out);
+  return run.result.Succeeded() ? kExitOk : kExitFailure;
+}
+
+Command AddGraspCommand(CLI::App& app) {
+  auto args = std::make_shared<GraspArguments>();
+  CLI::App* subcommand = RegisterGrasp(app, *args);
+  return {subcommand, [args](std::ostream& out, std::ostream&) { return RunGrasp(*args, out); }};
+}
+
+}  // namespace pushgrasp::apps
