@@ -37,11 +37,6 @@ using Clock = std::chrono::steady_clock;
 
 constexpr double kPictureWidthPx = 900.0;
 constexpr double kPictureMargin = 0.05;
-/// The arm's swept footprint is drawn from dense configurations this far apart (m of the arm's
-/// fastest point): an outer bound dilated by half of it, coarser than the planner's checks
-/// (ActionOptions::max_check_motion) because it is only drawn.
-constexpr double kFootprintMotion = 0.02;
-
 double MsSince(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }
@@ -76,8 +71,9 @@ regions::InnerRegion<geometry::frames::World> CaptureRegionInWorld(const ActionE
   return in_hand.ChangedFrame(push.hand_start);
 }
 
-/// The arm's swept footprint over tau (robot::SweptVolumeOuter, one band over the whole
-/// workspace height, seen from above): an outer bound.
+/// The arm's swept footprint over tau (robot::SweptVolumeOuter at the planner's check resolution,
+/// ActionOptions::max_check_motion, one band over the whole workspace height, seen from above):
+/// an outer bound. About 0.5 s for the tabletop's push-grasp (0.3 s at twice the step).
 PolygonSet SweptFootprint(const ActionEnvironment& env, const Action& action) {
   std::vector<Eigen::VectorXd> waypoints;
   for (const planner::TimedConfiguration& c : action.trajectory) waypoints.push_back(c.q);
@@ -86,7 +82,7 @@ PolygonSet SweptFootprint(const ActionEnvironment& env, const Action& action) {
   double low = base_z;
   for (const regions::SupportSurface& support : env.supports()) low = std::min(low, support.z);
   std::vector<PolygonSet> areas;
-  for (robot::VolumeSlab& slab : robot::SweptVolumeOuter(env.arm(), waypoints, kFootprintMotion,
+  for (robot::VolumeSlab& slab : robot::SweptVolumeOuter(env.arm(), waypoints, env.options().max_check_motion,
                                                           {low - 2.0, base_z + 3.0}))
     areas.push_back(std::move(slab.area));
   return PolygonSet::UnionOf(areas);
@@ -224,7 +220,7 @@ geometry::SvgDocument DrawGrasp(const GraspRun& run) {
   const SvgStyle capture = Style("#2ca02c", 0.3, "#1b6e1b", 1.2);
   const SvgStyle uncertainty = Style("#ff7f0e", 0.45, "#a05000", 1.2);
   const SvgStyle nu = Style("none", 1.0, "#9467bd", 0.8, "3 2");
-  const SvgStyle nu_last = Style("#9467bd", 0.6, "#3f007d", 1.6);
+  const SvgStyle nu_last = Style("#9467bd", 0.6, "#3f007d", 2.5);
   const SvgStyle hand_start = Style("#d9d9d9", 0.9, "#333333", 1.2);
   const SvgStyle hand_capture = Style("none", 1.0, "#333333", 1.2, "5 3");
   const SvgStyle arrow = Style("none", 1.0, "#333333", 1.6);
@@ -301,6 +297,8 @@ geometry::SvgDocument DrawGrasp(const GraspRun& run) {
     }
     legend("the arm's swept footprint over tau (outer)", footprint);
     if (!action->penetrated.empty()) legend("penetrated by the best candidate", penetrated);
+  } else {
+    legend("no candidate got as far as a trajectory", Style("none", 0.0, "none", 0.0));
   }
   ReserveLegendBand(rows, kPictureWidthPx, kPictureMargin, svg);
   std::string title = run.scene.name + ": " + what + " of '" + run.object + "' ";
@@ -351,8 +349,8 @@ void PrintSummary(const GraspRun& run, std::ostream& out) {
   const std::string what = run.direct ? "direct grasp" : "push-grasp";
   const int others = static_cast<int>(run.env->objects().size()) - 1;
   out << "scene '" << run.scene.name << "' (" << run.scene.file << "): " << what << " of '" << run.object
-      << "' with everything else left where it is (avoidVol: " << Count(others, "other object")
-      << "' Volume(i, U(i)); G: StablePoses on " << Count(static_cast<int>(run.env->supports().size()), "support")
+      << "' with everything else left where it is (avoidVol: Volume(i, U(i)) of " << Count(others, "other object")
+      << "; G: StablePoses on " << Count(static_cast<int>(run.env->supports().size()), "support")
       << ")\n";
   if (r.Succeeded()) {
     out << "found: " << what << " of '" << run.object << "'\n";
