@@ -122,7 +122,10 @@ Json ActionJson(const GraspRun& run, const Action& action) {
                     {"distance_m", p.distance},
                     {"hand_start", PoseJson(p.hand_start)},
                     {"hand_at_capture", PoseJson(HandAtCapture(p))},
-                    {"pushing_height_m", env.PushingHeight(env.Object(action.object).support)}};
+                    {"pushing_height_m", env.PushingHeight(env.Object(action.object).support)},
+                    {"hand_profile",  // PushGraspProfileOuter in the hand frame (+y the push direction)
+                     {{"bound", "outer"},
+                      {"polygons", PolygonsJson(planner::PushGraspProfileOuter(env.hand(), p.aperture))}}}};
   }
   const std::vector<std::string>& names = env.arm().chain().JointNames();
   Json waypoints = Json::array();

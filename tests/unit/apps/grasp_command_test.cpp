@@ -9,6 +9,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -51,9 +52,10 @@ class GraspCommandTest : public ::testing::Test {
   std::ostringstream out_, err_;
 };
 
-/// Every number in `json` is finite (JSON would hold a non-finite one as null: no field of an
-/// action found may be null except those documented so).
+/// Every number in `json` is finite and nothing is null (JSON would hold a non-finite number as
+/// null, so a null inside an action is a number lost).
 void ExpectFiniteNumbers(const nlohmann::json& json, const std::string& where) {
+  EXPECT_FALSE(json.is_null()) << where;
   if (json.is_number_float()) {
     EXPECT_TRUE(std::isfinite(json.get<double>())) << where;
   } else if (json.is_structured()) {
@@ -64,7 +66,9 @@ void ExpectFiniteNumbers(const nlohmann::json& json, const std::string& where) {
 TEST_F(GraspCommandTest, FindsAPushGraspOfTheTabletopCanAndWritesACheckableAction) {
   ASSERT_EQ(Run({kTabletop.string()}), kExitOk) << err_.str() << out_.str();
   const nlohmann::json json = ReadJson();
-  ExpectFiniteNumbers(json, "");
+  ExpectFiniteNumbers(json["action"], "action");
+  ExpectFiniteNumbers(json["times_ms"], "times_ms");
+  ExpectFiniteNumbers(json["capture_region"], "capture_region");
   EXPECT_EQ(json["object"], "can");
   EXPECT_TRUE(json["found"].get<bool>());
   EXPECT_EQ(json["status"], "succeeded");
@@ -81,6 +85,7 @@ TEST_F(GraspCommandTest, FindsAPushGraspOfTheTabletopCanAndWritesACheckableActio
     EXPECT_TRUE(push[field].is_number()) << field;
   }
   EXPECT_GT(push["distance_m"].get<double>(), 0);
+  EXPECT_FALSE(push["hand_profile"]["polygons"].empty());
   // The hand at capture is the start moved by d along the push direction.
   const double v = push["direction_rad"].get<double>(), d = push["distance_m"].get<double>();
   EXPECT_NEAR(push["hand_at_capture"]["x"].get<double>(), push["hand_start"]["x"].get<double>() + d * std::cos(v), 1e-9);
@@ -116,13 +121,41 @@ TEST_F(GraspCommandTest, FindsAPushGraspOfTheTabletopCanAndWritesACheckableActio
                            "verified: VerifyAction"}) {
     EXPECT_NE(out_.str().find(text), std::string::npos) << text << "\n" << out_.str();
   }
-  EXPECT_GT(fs::file_size(Svg()), 1000u);
+  // The picture draws the hand at both ends of the push, C(a, d), nu and the arm's footprint.
+  std::ifstream svg_in(Svg());
+  const std::string svg((std::istreambuf_iterator<char>(svg_in)), std::istreambuf_iterator<char>());
+  for (const char* label : {"hand at the push&apos;s start", "hand at capture", "capture region C(a, d)",
+                            "nu&apos;s last region", "the arm&apos;s swept footprint"}) {
+    EXPECT_NE(svg.find(label), std::string::npos) << label;
+  }
+}
+
+TEST_F(GraspCommandTest, CanBehindTheCanIsRefusedAndTheBestCandidateNamesWhatItPenetrates) {
+  // can_2 stands behind the can, near the juice box: every candidate's arm, hand or nu meets another
+  // object's volume (avoidVol here), so the search reports the one that meets the fewest.
+  ASSERT_EQ(Run({kTabletop.string(), "--object", "can_2"}), kExitFailure) << err_.str() << out_.str();
+  const nlohmann::json json = ReadJson();
+  EXPECT_FALSE(json["found"].get<bool>());
+  EXPECT_EQ(json["status"], "collides with avoidVol");
+  EXPECT_TRUE(json["action"].is_null());
+  const nlohmann::json& best = json["best_candidate"];
+  ASSERT_TRUE(best.is_object());
+  ExpectFiniteNumbers(best, "best_candidate");
+  ASSERT_FALSE(best["penetrated"].empty());
+  std::string names;
+  for (const nlohmann::json& name : best["penetrated"]) names += (names.empty() ? "" : ", ") + name.get<std::string>();
+  EXPECT_NE(out_.str().find("best candidate (fewest penetrated objects): penetrates " +
+                            std::to_string(best["penetrated"].size()) +
+                            (best["penetrated"].size() == 1 ? " object (" : " objects (") + names + ")"),
+            std::string::npos)
+      << out_.str();
 }
 
 TEST_F(GraspCommandTest, DirectGraspOfTheLoneCanIsRefusedWithAReason) {
   ASSERT_EQ(Run({kLoneCan.string(), "--direct"}), kExitFailure) << err_.str() << out_.str();
   const nlohmann::json json = ReadJson();
-  ExpectFiniteNumbers(json, "");
+  ExpectFiniteNumbers(json["times_ms"], "times_ms");
+  ExpectFiniteNumbers(json["objects"], "objects");
   EXPECT_FALSE(json["found"].get<bool>());
   EXPECT_EQ(json["search"], "direct-grasp");
   EXPECT_EQ(json["status"], "not capturable");
