@@ -11,6 +11,8 @@ add_library(pushgrasp_planner
   actions/hand_path.cpp
   actions/push_grasp.cpp
   actions/verify.cpp
+  actions/go_to.cpp
+  actions/pick_up.cpp
 )
 add_library(pushgrasp::planner ALIAS pushgrasp_planner)
 target_link_libraries(pushgrasp_planner

@@ -98,6 +98,8 @@ target_compile_definitions(planner_unit_tests PRIVATE
 # The action library on small scenes with known answers, each through the re-check function.
 pushgrasp_test(action_tests
   SOURCES unit/planner/actions/push_grasp_test.cpp
+    unit/planner/actions/go_to_test.cpp
+    unit/planner/actions/pick_up_test.cpp
   LIBS pushgrasp::planner pushgrasp::planner_io)
 target_compile_definitions(action_tests PRIVATE
   PUSHGRASP_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
