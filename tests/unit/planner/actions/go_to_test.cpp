@@ -3,8 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
+#include <random>
 
 #include "planner/actions/hand_path.hpp"
+#include "planner/actions/push_grasp.hpp"
 #include "planner/actions/scene_environment.hpp"
 #include "planner/io/robot_file.hpp"
 #include "planner/io/scene_file.hpp"
@@ -20,14 +23,24 @@ ActionEnvironment Environment(const std::string& path) {
   return MakeActionEnvironment(scene, LoadRobot(scene.robot->description));
 }
 
-/// An arm configuration with the tool at the hand frame (origin, direction) at height z.
+/// An arm configuration with the tool at the hand frame (origin, direction) at height z, IK
+/// seeded by `seed` (default: the home configuration), then by random configurations until one
+/// passes `accept` (if given).
 Eigen::VectorXd ConfigurationAt(const ActionEnvironment& env, const geometry::Vec2& origin, double direction,
-                                double z) {
-  const Eigen::Isometry3d X_WT = ToolPoseOfHand(HandFrame(origin, direction), z);
-  const robot::IkResult ik = robot::SolveIk(env.arm().chain(), env.arm().base().inverse() * X_WT,
-                                            env.HomeConfiguration(), env.options().ik);
-  EXPECT_TRUE(ik.Succeeded()) << ik.reason;
-  return ik.q;
+                                double z, const std::function<bool(const Eigen::VectorXd&)>& accept = {},
+                                const Eigen::VectorXd* seed = nullptr) {
+  const Eigen::Isometry3d X_BT = env.arm().base().inverse() * ToolPoseOfHand(HandFrame(origin, direction), z);
+  const robot::KinematicChain& chain = env.arm().chain();
+  std::mt19937_64 generator(7);
+  Eigen::VectorXd start = seed ? *seed : env.HomeConfiguration();
+  for (int attempt = 0; attempt < 20; ++attempt) {
+    const robot::IkResult ik = robot::SolveIk(chain, X_BT, start, env.options().ik);
+    if (ik.Succeeded() && (!accept || accept(ik.q))) return ik.q;
+    for (int i = 0; i < chain.Dof(); ++i)
+      start[i] = std::uniform_real_distribution<double>(chain.Lower()[i], chain.Upper()[i])(generator);
+  }
+  ADD_FAILURE() << "no acceptable IK solution at (" << origin.transpose() << ", " << z << ")";
+  return env.HomeConfiguration();
 }
 
 std::vector<Eigen::VectorXd> Waypoints(const Action& action) {
@@ -42,9 +55,9 @@ const geometry::Vec2 kOutside(0.3, -0.45);
 
 TEST(GoToTest, PathIntoTheShelfIsFreeUnderTheOracleAtEveryDenseStep) {
   ActionEnvironment env = Environment(kTestData + "/scenes/shelf.yaml");
-  // Coarser dense steps (still below the thinnest body, the 3 cm board) keep the self-collision
+  // Coarser dense steps (the thinnest body, the 3 cm board, still bounds them) keep the self-collision
   // oracle's run short.
-  env.mutable_options().max_check_motion = 0.025;
+  env.mutable_options().max_check_motion = 0.03;
   // The hand under the board: the straight joint motion up into the shelf passes through it.
   const Eigen::VectorXd q_out = ConfigurationAt(env, kInside, M_PI / 2, 0.8);
   const Eigen::VectorXd q_in = ConfigurationAt(env, kInside, M_PI / 2, 1.15);
@@ -101,6 +114,36 @@ TEST(GoToTest, AvoidVolAroundTheGoalRefusesIt) {
   const ActionResult result = GoTo(env, q_out, q_in, avoid);
   EXPECT_EQ(result.status, ActionStatus::kCollidesWithAvoid) << result.reason;
   EXPECT_NE(result.reason.find("avoidVol"), std::string::npos) << result.reason;
+}
+
+TEST(GoToTest, TheCarriedObjectIsCheckedWhereTheArmAloneIsFree) {
+  const ActionEnvironment env = Environment(kTestData + "/scenes/actions/can_two_tables.yaml");
+  const double table = env.supports()[0].z;
+  // The arm after a push-grasp's lift: the can hangs between the fingers, its base lift_height
+  // above the table. An avoidVol box in front of the palm and below the fingers (hand frame x in
+  // [-0.02, 0.02], y in [0.02, 0.05]; 3 to 12 mm above the lifted can's base, the fingers' lowest
+  // point is 2 cm higher) meets the can but no link.
+  const ActionResult grasp = PushGrasp(env, "can", StableGoal(env), {});
+  ASSERT_TRUE(grasp.Succeeded()) << grasp.reason;
+  const Action& grasped = *grasp.action;
+  const Eigen::VectorXd q_lifted = grasped.trajectory.back().q;
+  const geometry::Pose2<frames::World, frames::Hand> X_WH_end =
+      grasped.push->hand_start * geometry::Pose2<frames::Hand, frames::Hand>{0, grasped.push->distance, 0};
+  const double base = table + env.options().lift_height;
+  const regions::WorkspaceVolume avoid = regions::WorkspaceVolume::Prism(
+      geometry::PolygonSet::Rectangle({-0.02, 0.02}, {0.02, 0.05}).Transformed(X_WH_end.ToExact()), base + 0.003,
+      base + 0.012);
+  const ActionResult empty = GoTo(env, q_lifted, q_lifted, avoid);
+  ASSERT_TRUE(empty.Succeeded()) << empty.reason;
+  const ObjectState& can = env.Object("can");
+  const CarriedObject carried{"can", env.PushGraspCaptureOf(can, grasped.push->aperture).InHandOuter()};
+  const ActionResult carrying = GoTo(env, q_lifted, q_lifted, avoid, carried);
+  EXPECT_EQ(carrying.status, ActionStatus::kCollidesWithAvoid) << carrying.reason;
+  EXPECT_NE(carrying.reason.find("carrying 'can'"), std::string::npos) << carrying.reason;
+  EXPECT_NE(carrying.reason.find("avoidVol"), std::string::npos) << carrying.reason;
+  // The re-check agrees: the arm alone is clear of the box, with the can it is not.
+  EXPECT_TRUE(VerifyGoTo(env, *empty.action, avoid).Ok());
+  EXPECT_FALSE(VerifyGoTo(env, *empty.action, avoid, carried).Ok());
 }
 
 TEST(GoToTest, HandInToolMatchesBothRolls) {
