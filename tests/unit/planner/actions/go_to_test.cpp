@@ -53,7 +53,7 @@ std::vector<Eigen::VectorXd> Waypoints(const Action& action) {
 const geometry::Vec2 kInside(0.1, -0.1);
 const geometry::Vec2 kOutside(0.3, -0.45);
 
-TEST(GoToTest, PathIntoTheShelfIsFreeUnderTheOracleAtEveryDenseStep) {
+TEST(GoToActionTest, PathIntoTheShelfIsFreeUnderTheOracleAtEveryDenseStep) {
   ActionEnvironment env = Environment(kTestData + "/scenes/shelf.yaml");
   // Coarser dense steps (the thinnest body, the 3 cm board, still bounds them) keep the self-collision
   // oracle's run short.
@@ -89,7 +89,7 @@ TEST(GoToTest, PathIntoTheShelfIsFreeUnderTheOracleAtEveryDenseStep) {
   for (const std::string& problem : verification.problems) ADD_FAILURE() << problem;
 }
 
-TEST(GoToTest, AGoalInsideAWallIsRefusedNamingTheWall) {
+TEST(GoToActionTest, AGoalInsideAWallIsRefusedNamingTheWall) {
   const ActionEnvironment env = Environment(kTestData + "/scenes/shelf.yaml");
   const Eigen::VectorXd q_out = ConfigurationAt(env, kOutside, M_PI / 2, 1.0);
   // The palm's centre in the left wall (x in [-0.44, -0.40]).
@@ -105,7 +105,7 @@ TEST(GoToTest, AGoalInsideAWallIsRefusedNamingTheWall) {
   EXPECT_FALSE(VerifyGoTo(env, straight, {}).Ok());
 }
 
-TEST(GoToTest, AvoidVolAroundTheGoalRefusesIt) {
+TEST(GoToActionTest, AvoidVolAroundTheGoalRefusesIt) {
   const ActionEnvironment env = Environment(kTestData + "/scenes/shelf.yaml");
   const Eigen::VectorXd q_out = ConfigurationAt(env, kOutside, M_PI / 2, 1.0);
   const Eigen::VectorXd q_in = ConfigurationAt(env, kInside, M_PI / 2, 1.15);
@@ -116,7 +116,7 @@ TEST(GoToTest, AvoidVolAroundTheGoalRefusesIt) {
   EXPECT_NE(result.reason.find("avoidVol"), std::string::npos) << result.reason;
 }
 
-TEST(GoToTest, TheCarriedObjectIsCheckedWhereTheArmAloneIsFree) {
+TEST(GoToActionTest, TheCarriedObjectIsCheckedWhereTheArmAloneIsFree) {
   const ActionEnvironment env = Environment(kTestData + "/scenes/actions/can_two_tables.yaml");
   const double table = env.supports()[0].z;
   // The arm after a push-grasp's lift: the can hangs between the fingers, its base lift_height
@@ -146,7 +146,7 @@ TEST(GoToTest, TheCarriedObjectIsCheckedWhereTheArmAloneIsFree) {
   EXPECT_FALSE(VerifyGoTo(env, *empty.action, avoid, carried).Ok());
 }
 
-TEST(GoToTest, HandInToolMatchesBothRolls) {
+TEST(GoToActionTest, HandInToolMatchesBothRolls) {
   const geometry::Pose2<frames::World, frames::Hand> X_WH = HandFrame({0.1, 0.2}, 0.7);
   for (HandRoll roll : {HandRoll::kToolXUp, HandRoll::kToolXDown}) {
     const Eigen::Isometry3d X_WT = ToolPoseOfHand(X_WH, 1.0, roll);
