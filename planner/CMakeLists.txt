@@ -10,6 +10,7 @@ add_library(pushgrasp_planner
   actions/action_world.cpp
   actions/hand_path.cpp
   actions/push_grasp.cpp
+  actions/sweep.cpp
   actions/verify.cpp
   actions/internal/search_support.cpp
   actions/go_to.cpp

@@ -1,5 +1,8 @@
 #include "regions/sweep_capture.hpp"
 
+#include <map>
+#include <mutex>
+
 #include <cmath>
 #include <optional>
 #include <stdexcept>
@@ -44,6 +47,20 @@ struct SweepCapture::Impl {
   }
 
   const RoundedSegment& Surface() const { return profile.parts.front(); }
+
+  /// Boxes: the contact band of every slice, `tolerance` thick; it depends on neither U nor the
+  /// distance, so it is built once per tolerance.
+  OuterRegion<frames::Sweep> BoxBand(double tolerance) const {
+    const std::lock_guard<std::mutex> lock(band_mutex);
+    auto found = bands.find(tolerance);
+    if (found != bands.end()) return found->second;
+    std::vector<Slice> slices;
+    for (const ThetaInterval& t : UniformSlicing(options.slices, false))
+      slices.push_back({t, box->capture().ContactBandOuter(t, tolerance)});
+    return bands.emplace(tolerance, OuterRegion<frames::Sweep>(SlicedRegion(std::move(slices)))).first->second;
+  }
+  mutable std::mutex band_mutex;
+  mutable std::map<double, OuterRegion<frames::Sweep>> bands;
 
   CaptureRegion<frames::Sweep> RegionOn(double distance, const ThetaInterval& theta) const {
     PUSHGRASP_REQUIRE(std::isfinite(distance) && distance >= 0, "the sweep distance must be finite and >= 0");
@@ -118,16 +135,23 @@ std::vector<PosesAfterTravel<frames::Sweep>> SweepCapture::UncertaintyDuring(
     band = OuterRegion<frames::Sweep>(SlicedRegion::FullCircle(
         PolygonSet::Rectangle({extent.min.x(), r - tolerance}, {extent.max.x(), r + tolerance})));
   } else {
-    std::vector<Slice> slices;
-    for (const ThetaInterval& t : UniformSlicing(impl_->options.slices, false)) {
-      slices.push_back({t, impl_->box->capture().ContactBandOuter(t, tolerance)});
-    }
-    band = OuterRegion<frames::Sweep>(SlicedRegion(std::move(slices)));
+    band = impl_->BoxBand(tolerance);
   }
+  // Nor do poses the surface has passed over: an untouched pose p at travel s was at p + (0, s - s')
+  // at travel s', so it would have penetrated the surface if p lies in `penetrating` moved by
+  // (0, -t) for some t in [0, s]. The inner polygon is convex (one capsule), so its sweep is the
+  // hull of its two ends (exact, still inner); a non-convex one is not swept (sound, looser).
+  const PolygonSet certain = penetrating.IsEmpty() ? PolygonSet() : penetrating.Untyped().slices().front().xy;
+  const auto passed_over = [&](double travel) {
+    if (travel <= 0 || certain.IsEmpty() || !certain.IsConvexPolygon()) return penetrating;
+    return InnerRegion<frames::Sweep>(
+        SlicedRegion::FullCircle(certain.Union(certain.Translated(Vec2(0, -travel))).ConvexHull()));
+  };
   std::vector<PosesAfterTravel<frames::Sweep>> along;
   for (int k = 0; k <= steps; ++k) {
     const double travel = k == steps ? distance : distance * k / steps;
-    OuterRegion<frames::Sweep> region = uncertainty_in_sweep.Translated(Vec2(0, -travel)).Difference(penetrating);
+    OuterRegion<frames::Sweep> region =
+        uncertainty_in_sweep.Translated(Vec2(0, -travel)).Difference(passed_over(travel));
     if (!extent.IsEmpty() && extent.min.y() - travel <= reach + tolerance) region = region.Union(band);
     along.push_back({travel, std::move(region)});
   }

@@ -61,7 +61,7 @@ class SweepCapture {
   /// Outer bounds of the object's poses during a sweep of distance d, for an object whose
   /// uncertainty region U (outer bound, sweep frame) lies in the sweep capture region: after
   /// travel s, U moved by -s (not yet touched) less the poses that certainly penetrate the
-  /// surface, united with the band where touched objects travel, `tolerance` thick. Cylinders
+  /// surface now or did at an earlier travel (the surface passed over them), united with the band where touched objects travel, `tolerance` thick. Cylinders
   /// ride at y = R with their x unchanged (a band over U's x extent, full circle); boxes may
   /// turn and drift while they settle, so their band is every pose touching the surface, at
   /// every orientation (BoxCapture::ContactBandOuter). steps + 1 samples s = k d / steps.

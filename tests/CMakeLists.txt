@@ -103,7 +103,7 @@ if(PUSHGRASP_SANITIZE)
 endif()
 pushgrasp_test(action_tests
   SOURCES unit/planner/actions/push_grasp_test.cpp unit/planner/actions/action_simulation_test.cpp
-    unit/planner/actions/go_to_test.cpp unit/planner/actions/pick_up_test.cpp
+    unit/planner/actions/go_to_test.cpp unit/planner/actions/pick_up_test.cpp unit/planner/actions/sweep_test.cpp
   LIBS pushgrasp::planner pushgrasp::planner_io
   ENV ${PUSHGRASP_ACTION_SIM_ENV})
 target_compile_definitions(action_tests PRIVATE

@@ -96,16 +96,33 @@ geometry::Pose2<frames::World, frames::Hand> HandFrame(const geometry::Vec2& ori
   return {origin.x(), origin.y(), geometry::WrapAngle(direction - M_PI / 2)};
 }
 
+namespace {
+
+/// Regions of more slices than any uncertainty region has (a box's sweep band holds a slice per
+/// capture slice, every orientation) are bounded by their projection dilated by the footprint's
+/// bounding disk: one Minkowski sum instead of one per slice, and a superset of the footprint
+/// volume (every footprint lies within the bounding radius of its pose's position).
+constexpr std::size_t kManySlices = 32;
+
+geometry::PolygonSet FootprintsOuter(const ObjectState& object, const regions::OuterRegion<frames::World>& poses) {
+  if (poses.slices().size() > kManySlices)
+    return poses.Projection().DilatedByDisk(object.shape.BoundingRadius(), geometry::Bound::kOuter);
+  return regions::FootprintVolumeOuter(object.shape, poses);
+}
+
+}  // namespace
+
 regions::WorkspaceVolume ObjectVolumeOuter(const ObjectState& object, const regions::OuterRegion<frames::World>& poses,
                                            double support_z) {
   if (poses.IsEmpty()) return {};
-  return regions::VolumeOuter(object.shape, poses, support_z);
+  return regions::WorkspaceVolume::Prism(FootprintsOuter(object, poses), support_z,
+                                         support_z + object.shape.height());
 }
 
 bool CertainlyInGoal(const ObjectState& object, const regions::OuterRegion<frames::World>& nu_last, double support_z,
                      const GoalSpec& goal) {
   if (nu_last.IsEmpty()) return true;
-  const geometry::PolygonSet volume = regions::FootprintVolumeOuter(object.shape, nu_last);
+  const geometry::PolygonSet volume = FootprintsOuter(object, nu_last);
   const geometry::PolygonSet ngr = goal.ngr.AreaOverlapping(support_z, support_z + object.shape.height());
   if (!ngr.IsEmpty() && ngr.Intersects(volume)) return false;
   for (const regions::SupportSurface& support : goal.supports)

@@ -40,6 +40,7 @@ struct ActionOptions {
   double lift_height = 0.05;       ///< m the grasped object is lifted after a push-grasp
   double retreat_distance = 0.05;  ///< m the hand backs off along -v after a sweep
   double nu_step = 0.02;           ///< m of travel between the sampled regions of nu
+  double sweep_step = 0.01;        ///< m between the sweep distances tried
   double speed_fraction = 0.5;     ///< of the joints' velocity limits, for tau's times
   /// Dense checks of tau: no point of the arm moves further than this between two checked
   /// configurations (m); the thinnest body of the world is used when it is thinner.

@@ -2,7 +2,9 @@
 
 #include <cmath>
 
+#include "planner/actions/pick_up.hpp"
 #include "planner/actions/push_grasp.hpp"
+#include "planner/actions/sweep.hpp"
 #include "regions/goal_region.hpp"
 #include "regions/volume.hpp"
 #include "robot/trajectory_checks.hpp"
@@ -120,6 +122,49 @@ void VerifyPushGrasp(const ActionEnvironment& env, const Action& action, const G
   }
 }
 
+void VerifySweep(const ActionEnvironment& env, const Action& action, const GoalSpec& goal,
+                 const regions::WorkspaceVolume& avoid, std::vector<std::string>& problems) {
+  const ObjectState& object = env.Object(action.object);
+  const PushChoice& push = *action.push;
+  if (!push.sweep_start) {
+    problems.push_back("a sweep without its sweep frame");
+    return;
+  }
+  const double support_z = env.supports().at(object.support).z;
+  // Cylinders: a capture object of its own (closed form); boxes: the environment's traces.
+  std::optional<regions::SweepCapture> own;
+  if (object.shape.kind() == mechanics::ObjectShape::Kind::kCylinder)
+    own.emplace(object.shape, env.hand(), push.aperture, object.ranges);
+  const regions::SweepCapture& capture = own ? *own : env.SweepCaptureOf(object);
+  const geometry::Pose2<frames::World, frames::Sweep>& X_WS = *push.sweep_start;
+  const regions::OuterRegion<frames::Sweep> u_in_sweep = object.uncertainty.ChangedFrame(X_WS.Inverse());
+  if (!regions::CertainlyInside(u_in_sweep, capture.Region(push.distance).region))
+    problems.push_back("U is not inside the sweep capture region at the recorded sweep frame");
+  const int steps = std::max(1, static_cast<int>(std::ceil(push.distance / env.options().nu_step)));
+  const auto nu = SweepUncertainty(capture, object.uncertainty, X_WS, push.distance, steps);
+  bool in_goal = false;
+  for (const regions::SupportSurface& support : goal.supports) {
+    if (support.z != support_z) continue;
+    if (regions::CertainlyInside(nu.back().region, regions::GoalRegionInner(object.shape, support, goal.ngr)))
+      in_goal = true;
+  }
+  if (!in_goal) problems.push_back("nu's last region is not inside G");
+  const HandPose& X_WH = push.hand_start;
+  const geometry::Pose2<frames::Sweep, frames::Hand> X_SH = SweepFrameInHand(env.hand(), push.aperture).Inverse();
+  const HandPose X_WH_end = (X_WS * geometry::Pose2<frames::Sweep, frames::Sweep>{0, push.distance, 0}) * X_SH;
+  const double pushing_z = env.PushingHeight(object.support);
+  CheckStage(env, action, "sweep", X_WH, X_WH_end, pushing_z, problems);
+  for (const auto& sample : nu) {
+    const regions::WorkspaceVolume volume = regions::VolumeOuter(object.shape, sample.region, support_z);
+    bool meets = false;
+    for (const regions::HeightBand& band : volume.bands()) meets = meets || avoid.Penetrates(band.area, band.z0, band.z1);
+    if (meets) {
+      problems.push_back("Volume(o, nu) meets avoidVol");
+      break;
+    }
+  }
+}
+
 }  // namespace
 
 Verification VerifyAction(const ActionEnvironment& env, const Action& action, const GoalSpec& goal,
@@ -138,8 +183,17 @@ Verification VerifyAction(const ActionEnvironment& env, const Action& action, co
       }
       VerifyPushGrasp(env, action, goal, avoid, verification.problems);
       break;
-    default:
-      verification.problems.push_back("VerifyAction does not know " + ToString(action.kind) + " yet");
+    case ActionKind::kSweep:
+      if (!action.push) {
+        verification.problems.push_back("a sweep without its push parameters");
+        return verification;
+      }
+      VerifySweep(env, action, goal, avoid, verification.problems);
+      break;
+    case ActionKind::kPickUp:
+      return VerifyPickUp(env, action, goal, avoid, options);
+    case ActionKind::kGoTo:
+      verification.problems.push_back("a GoTo is re-checked by VerifyGoTo (go_to.hpp), which needs what it carries");
       return verification;
   }
   CheckArm(env, action, avoid, options, verification.problems);

@@ -32,10 +32,7 @@
 #include "regions/uncertainty_region.hpp"
 #include "support/sampling.hpp"
 
-#if __has_include("planner/actions/sweep.hpp")
 #include "planner/actions/sweep.hpp"
-#define PUSHGRASP_HAS_SWEEP 1
-#endif
 
 namespace pushgrasp::planner {
 namespace {
@@ -221,16 +218,14 @@ StartsReport SimulatePushGraspStarts(const SceneCase& c, const Action& action, i
                         c.env.hand().PushGraspProfile(action.push->aperture), Expect::kCaptured, starts, samples, seed);
 }
 
-/// A sweep's starts (SimulateStarts), each touched within d and still pushed at its end.
-/// ASSUMPTION (the sweep action is being written): a sweep's PushChoice::hand_start is the sweep
-/// frame S in the world, X_WS (regions/sweep_capture.hpp: +y the sweep direction, the sweeping
-/// surface's flat front on y = 0), reinterpreted here component by component; nu[k] is the
-/// region at travel s in the world with S moved by s along its +y. The profile is
-/// HandGeometry::SweepProfile at the chosen aperture (in S it does not depend on the aperture).
+/// A sweep's starts (SimulateStarts), each touched within d and still pushed at its end. The
+/// sweep frame S in the world is PushChoice::sweep_start (regions/sweep_capture.hpp: +y the
+/// sweep direction, the sweeping surface's flat front on y = 0); nu[k] is the region at travel s
+/// in the world with S moved by s along its +y. The profile is HandGeometry::SweepProfile at the
+/// chosen aperture (in S it does not depend on the aperture).
 StartsReport SimulateSweepStarts(const SceneCase& c, const Action& action, int samples,
                                  Starts starts = Starts::kInside, std::uint64_t seed = 2) {
-  const geometry::Pose2<frames::World, frames::Hand>& X_WH = action.push->hand_start;
-  const geometry::Pose2<frames::World, frames::Sweep> X_WS{X_WH.x, X_WH.y, X_WH.theta};
+  const geometry::Pose2<frames::World, frames::Sweep> X_WS = action.push->sweep_start.value();
   return SimulateStarts(c, action, X_WS, regions::kX_SP_Sweep, c.env.hand().SweepProfile(action.push->aperture),
                         Expect::kSwept, starts, samples, seed);
 }
@@ -288,7 +283,6 @@ class SceneSimulationTest : public ::testing::Test {
   }
 
   void CheckSweep() const {
-#ifdef PUSHGRASP_HAS_SWEEP
     const ActionResult sweep = Sweep(case_->env, SceneTag::kObject, StableGoal(case_->env),
                                      AllOtherObjects(case_->env, SceneTag::kObject));
     ASSERT_TRUE(sweep.Succeeded()) << sweep.reason;
@@ -296,9 +290,6 @@ class SceneSimulationTest : public ::testing::Test {
     ASSERT_EQ(action.kind, ActionKind::kSweep);
     ASSERT_TRUE(NuSpansThePush(action));
     ExpectEveryStartAsPromised(SimulateSweepStarts(Case(), action, Samples()), action, Samples());
-#else
-    GTEST_SKIP() << "planner/actions/sweep.hpp is not there yet";
-#endif
   }
 
  private:
@@ -374,7 +365,7 @@ Action HandBuiltSweep(const SceneCase& c, const std::string& name, double direct
   Action action;
   action.kind = ActionKind::kSweep;
   action.object = name;
-  action.push = PushChoice{direction, aperture, 0, 0, d, X_WS_hand};
+  action.push = PushChoice{direction, aperture, 0, 0, d, X_WS_hand, X_WS};
   action.nu.push_back({0.0, object.uncertainty});
   const int steps = std::max(1, static_cast<int>(std::ceil(d / c.env.options().nu_step)));
   for (const auto& during : sweep.UncertaintyDuring(u_in_sweep, d, steps)) {
@@ -397,11 +388,10 @@ TEST_F(LoneCanSimulationTest, HandBuiltSweepKeepsEveryStartInsideNu) {
   }
 }
 
-// The lead enables these once planner/actions/sweep.hpp exists (Sweep(env, object, goal,
-// avoidVol), as PushGrasp): every start of the sweep the library returns ends inside nu.back().
-TEST_F(LoneCanSimulationTest, DISABLED_SweepKeepsEveryStartInUInsideNu) { CheckSweep(); }
-TEST_F(CanBoxBehindSimulationTest, DISABLED_SweepKeepsEveryStartInUInsideNu) { CheckSweep(); }
-TEST_F(TabletopSimulationTest, DISABLED_SweepKeepsEveryStartInUInsideNu) { CheckSweep(); }
+// Sweeps of the can (G = the supports, avoidVol = every other object). With the box behind it in
+// avoidVol no sweep exists (every direction's hand or nu meets the box), so that scene has none.
+TEST_F(LoneCanSimulationTest, SweepKeepsEveryStartInUInsideNu) { CheckSweep(); }
+TEST_F(TabletopSimulationTest, SweepKeepsEveryStartInUInsideNu) { CheckSweep(); }
 
 }  // namespace
 }  // namespace pushgrasp::planner

@@ -1,0 +1,184 @@
+#include "planner/actions/sweep.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "planner/actions/action_world.hpp"
+#include "planner/actions/hand_path.hpp"
+#include "planner/actions/internal/search_support.hpp"
+#include "planner/actions/push_grasp.hpp"
+#include "regions/box_capture.hpp"
+
+namespace pushgrasp::planner {
+
+using geometry::PolygonSet;
+using SweepPose = geometry::Pose2<frames::World, frames::Sweep>;
+using HandPose = geometry::Pose2<frames::World, frames::Hand>;
+using internal::Clock;
+using internal::Metres;
+using internal::MsSince;
+
+geometry::Pose2<frames::Hand, frames::Sweep> SweepFrameInHand(const mechanics::HandGeometry& hand, double aperture) {
+  const double outer = std::max(aperture / 2 + hand.finger_radius, hand.palm_width / 2);
+  // The sweep frame's +y is the hand's +x: a turn by -pi/2.
+  return {outer, 0, -M_PI / 2};
+}
+
+std::vector<regions::PosesAfterTravel<frames::World>> SweepUncertainty(
+    const regions::SweepCapture& capture, const regions::OuterRegion<frames::World>& uncertainty,
+    const SweepPose& X_WS, double distance, int steps) {
+  std::vector<regions::PosesAfterTravel<frames::World>> nu;
+  const regions::OuterRegion<frames::Sweep> u_in_sweep = uncertainty.ChangedFrame(X_WS.Inverse());
+  for (const auto& during : capture.UncertaintyDuring(u_in_sweep, distance, steps)) {
+    const SweepPose X_WSs = X_WS * geometry::Pose2<frames::Sweep, frames::Sweep>{0, during.travel, 0};
+    nu.push_back({during.travel, during.region.ChangedFrame(X_WSs)});
+  }
+  return nu;
+}
+
+ActionResult Sweep(const ActionEnvironment& env, const std::string& object_name, const GoalSpec& goal,
+                   const regions::WorkspaceVolume& avoid) {
+  const ObjectState& object = env.Object(object_name);
+  const mechanics::HandGeometry& hand = env.hand();
+  const ActionOptions& options = env.options();
+  ActionResult result;
+  const Clock::time_point ordering_start = Clock::now();
+
+  const double aperture = hand.apertures.back();
+  const regions::SweepCapture& capture = env.SweepCaptureOf(object);
+  const geometry::Pose2<frames::Hand, frames::Sweep> X_HS = SweepFrameInHand(hand, aperture);
+  const geometry::Pose2<frames::Sweep, frames::Hand> X_SH = X_HS.Inverse();
+  // The hand's profile in the sweep frame, where it moves along +y.
+  std::vector<PolygonSet> profile;
+  for (const PolygonSet& piece : PushGraspProfilePiecesOuter(hand, aperture))
+    profile.push_back(piece.Transformed(X_SH.ToExact()));
+  // The flat front of the sweeping surface (SweepProfile): x in [-(finger_length - r), wrist_length].
+  const double front_lo = -(hand.finger_length - hand.finger_radius), front_hi = hand.wrist_length;
+  double longest = options.max_push_distance;
+  if (object.shape.kind() == mechanics::ObjectShape::Kind::kBox)
+    longest = std::min(longest, regions::BoxCaptureOptions{}.max_travel_after_contact);
+  const double support_z = env.supports().at(object.support).z;
+  const std::vector<internal::Direction> directions = internal::OrderedDirections(
+      env, object, options.directions, (hand.palm_width + hand.finger_length + hand.wrist_length) / 2,
+      options.back_off_margin + options.approach_distance + hand.palm_width, 0.1);
+  result.times.ordering_ms += MsSince(ordering_start);
+
+  const ActionWorld world(env, object.name, avoid);
+  const double pushing_z = env.PushingHeight(object.support);
+  const double band_z0 = pushing_z - hand.finger_radius;
+  const double band_z1 = pushing_z + hand.finger_radius + options.lift_height;
+  internal::FailureLog log(ActionStatus::kNotCapturable,
+                           "no sweep of up to " + Metres(longest) +
+                               " captures U and ends with nu's last region inside G, in any direction and offset");
+
+  for (const internal::Direction& direction : directions) {
+    const double back_off = std::max(0.0, options.back_off_margin - direction.lowest);
+    bool direction_unreachable = false;
+    for (double offset : internal::LateralOffsets((front_lo + front_hi) / 2, front_lo, front_hi, options.lateral_step)) {
+      if (direction_unreachable) break;
+      ++result.times.candidates;
+      const std::string where = internal::DirectionName(direction.angle) + ", offset " + Metres(offset);
+      // The estimate at (offset, back_off) in the sweep frame.
+      const SweepPose X_WS = SweepPose{object.estimate.x(), object.estimate.y(),
+                                       geometry::WrapAngle(direction.angle - M_PI / 2)} *
+                             geometry::Pose2<frames::Sweep, frames::Sweep>{-offset, -back_off, 0};
+      Clock::time_point start = Clock::now();
+      const regions::OuterRegion<frames::Sweep> u_in_sweep = object.uncertainty.ChangedFrame(X_WS.Inverse());
+      // Only the slices U overlaps are needed (boxes trace slices when first asked for).
+      regions::ThetaInterval thetas{M_PI, -M_PI};
+      for (const regions::Slice& slice : u_in_sweep.slices()) {
+        thetas.lo = std::min(thetas.lo, slice.theta.lo);
+        thetas.hi = std::max(thetas.hi, slice.theta.hi);
+      }
+      // The shortest d that captures U and ends inside G.
+      double distance = 0;
+      bool captured = false;
+      const int distances = static_cast<int>(std::floor(longest / options.sweep_step + 1e-9));
+      for (int k = 1; k <= distances; ++k) {
+        const double d = std::min(longest, k * options.sweep_step);
+        const regions::CaptureRegion<frames::Sweep> region = capture.RegionOver(d, thetas);
+        if (!regions::CertainlyInside(u_in_sweep, region.region)) continue;
+        captured = true;
+        const auto last = SweepUncertainty(capture, object.uncertainty, X_WS, d, 1).back();
+        if (CertainlyInGoal(object, last.region, support_z, goal)) {
+          distance = d;
+          break;
+        }
+      }
+      result.times.capture_ms += MsSince(start);
+      if (distance == 0) {
+        if (captured) log.Failed(ActionStatus::kNotInGoal, where + ": no sweep distance ends inside G");
+        continue;
+      }
+
+      // The arm: approach, sweep, lift, in either roll, clear of the static scene.
+      const HandPose X_WH = X_WS * X_SH;
+      const HandPose X_WH_approach =
+          (X_WS * geometry::Pose2<frames::Sweep, frames::Sweep>{0, -options.approach_distance, 0}) * X_SH;
+      const Eigen::Vector3d v(std::cos(direction.angle), std::sin(direction.angle), 0);
+      HandPath path;
+      Contacts contacts;
+      bool reached = false;
+      const PathAcceptance clear_of_statics = [&](const std::vector<Eigen::VectorXd>& waypoints) {
+        const Clock::time_point check = Clock::now();
+        contacts = world.ArmAlong(waypoints);
+        result.times.collision_ms += MsSince(check);
+        return !contacts.static_hit;
+      };
+      for (HandRoll roll : {HandRoll::kToolXUp, HandRoll::kToolXDown}) {
+        start = Clock::now();
+        path = PlanHandPath(env, ToolPoseOfHand(X_WH_approach, pushing_z, roll),
+                            {{"approach", v, options.approach_distance},
+                             {"sweep", v, distance},
+                             {"lift", Eigen::Vector3d::UnitZ(), options.lift_height}},
+                            env.HomeConfiguration(), clear_of_statics, options.ik_attempts);
+        result.times.ik_ms += MsSince(start);
+        reached = reached || path.Succeeded();
+        if (path.Succeeded() && path.accepted) break;
+      }
+      if (!reached) {
+        log.Failed(ActionStatus::kNoIk, where + ": " + path.reason);
+        direction_unreachable = true;
+        continue;
+      }
+      if (contacts.static_hit) {
+        log.Failed(ActionStatus::kCollidesWithAvoid, where + ": the arm meets the static scene");
+        continue;
+      }
+      start = Clock::now();
+      contacts.Merge(world.VolumeMeets(SweptAlongYOuter(profile, X_WS.ToExact(), -options.approach_distance, distance,
+                                                        band_z0, band_z1)),
+                     env.objects());
+      std::vector<regions::PosesAfterTravel<frames::World>> nu;
+      if (contacts.Free()) {
+        const int steps = std::max(1, static_cast<int>(std::ceil(distance / options.nu_step)));
+        nu = SweepUncertainty(capture, object.uncertainty, X_WS, distance, steps);
+        for (const auto& sample : nu) {
+          contacts.Merge(world.VolumeMeets(ObjectVolumeOuter(object, sample.region, support_z)), env.objects());
+          if (contacts.avoid_hit) break;
+        }
+      }
+      result.times.collision_ms += MsSince(start);
+
+      Action action;
+      action.kind = ActionKind::kSweep;
+      action.object = object.name;
+      action.trajectory = Timed(env, path.waypoints);
+      action.stages = path.stages;
+      action.nu = nu.empty() ? std::vector<regions::PosesAfterTravel<frames::World>>{{0.0, object.uncertainty}}
+                             : std::move(nu);
+      action.push = PushChoice{direction.angle, aperture, offset, back_off, distance, X_WH, X_WS};
+      action.penetrated = contacts.penetrated;
+      if (contacts.Free()) {
+        result.action = std::move(action);
+        return result;
+      }
+      log.Failed(ActionStatus::kCollidesWithAvoid, where + ": the arm, the hand or Volume(o, nu) meets avoidVol");
+      log.Candidate(std::move(action));
+    }
+  }
+  log.Into(result);
+  return result;
+}
+
+}  // namespace pushgrasp::planner
