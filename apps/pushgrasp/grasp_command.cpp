@@ -408,10 +408,11 @@ CLI::App* RegisterGrasp(CLI::App& app, GraspArguments& args) {
       ->capture_default_str()
       ->type_name("PATH");
   grasp->add_option("--svg", args.svg, "where to write the top-down picture")->capture_default_str()->type_name("PATH");
+  RegisterCacheOptions(*grasp, args.cache);
   return grasp;
 }
 
-int RunGrasp(const GraspArguments& args, std::ostream& out) {
+int RunGrasp(const GraspArguments& args, std::ostream& out, std::ostream& err) {
   CheckOutputPaths({{"--json", args.json}, {"--svg", args.svg}});
   GraspRun run;
   run.scene = planner::LoadScene(args.scene);
@@ -427,7 +428,10 @@ int RunGrasp(const GraspArguments& args, std::ostream& out) {
   }
   if (!scene.robot) throw UsageError("scene '" + scene.name + "' has no robot section: grasp needs the robot");
   const planner::LoadedRobot robot = planner::LoadRobot(scene.robot->description);
-  const ActionEnvironment env = planner::MakeActionEnvironment(scene, robot);
+  // Box capture regions come from the cache and the shipped traces when they are there.
+  const auto library =
+      std::make_shared<regions::CaptureLibrary>(LibraryOptions(args.cache, regions::CaptureOptions{}, err));
+  const ActionEnvironment env = planner::MakeActionEnvironment(scene, robot, {}, library);
   run.env = &env;
   const planner::GoalSpec goal = planner::StableGoal(env);
   const regions::WorkspaceVolume avoid = planner::AllOtherObjects(env, run.object);
@@ -457,6 +461,7 @@ int RunGrasp(const GraspArguments& args, std::ostream& out) {
                                          {args.svg, DrawGrasp(run).ToString()}};
   WriteFilesAtomically(files);
   PrintSummary(run, out);
+  if (const std::string cache = CacheSummary(*library); !cache.empty()) out << cache << "\n";
   PrintWritten(files, out);
   return run.result.Succeeded() ? kExitOk : kExitFailure;
 }
@@ -464,7 +469,7 @@ int RunGrasp(const GraspArguments& args, std::ostream& out) {
 Command AddGraspCommand(CLI::App& app) {
   auto args = std::make_shared<GraspArguments>();
   CLI::App* subcommand = RegisterGrasp(app, *args);
-  return {subcommand, [args](std::ostream& out, std::ostream&) { return RunGrasp(*args, out); }};
+  return {subcommand, [args](std::ostream& out, std::ostream& err) { return RunGrasp(*args, out, err); }};
 }
 
 }  // namespace pushgrasp::apps

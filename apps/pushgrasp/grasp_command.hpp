@@ -7,9 +7,11 @@
 /// (parameters, trajectory with joint names, nu's regions) and as a top-down SVG (the hand at
 /// the push's start and at capture, the capture region used, the arm's swept footprint, nu).
 
+#include <iostream>
 #include <ostream>
 #include <string>
 
+#include "apps/pushgrasp/capture_cache.hpp"
 #include "apps/pushgrasp/output.hpp"
 
 namespace pushgrasp::apps {
@@ -20,6 +22,7 @@ struct GraspArguments {
   bool direct = false;  ///< DirectGrasp (no push) instead of PushGrasp
   std::string json = "out/grasp.json";
   std::string svg = "out/grasp.svg";
+  CacheArguments cache;  ///< --cache, --no-cache, --no-shipped (capture_cache.hpp)
 };
 
 /// Adds the `grasp` subcommand to `app`, parsing into `args` (which must outlive the parse).
@@ -31,7 +34,8 @@ CLI::App* RegisterGrasp(CLI::App& app, GraspArguments& args);
 /// failure and its best candidate); throws as Command::run documents (UsageError for an unknown
 /// --object or a scene without a robot; std::logic_error, an internal error, if VerifyAction
 /// refuses the action found, naming its problems).
-int RunGrasp(const GraspArguments& args, std::ostream& out);
+/// Capture-cache warnings go to `err`.
+int RunGrasp(const GraspArguments& args, std::ostream& out, std::ostream& err = std::cerr);
 
 /// RegisterGrasp and RunGrasp as a Command owning its arguments.
 Command AddGraspCommand(CLI::App& app);
