@@ -1,6 +1,7 @@
 #include "planner/actions/hand_path.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <random>
@@ -76,6 +77,31 @@ HandPath PlanHandPath(const ActionEnvironment& env, const Eigen::Isometry3d& X_W
     if (best.accepted) break;
   }
   return best;
+}
+
+ArmPath PlanArmPath(const ActionEnvironment& env, const ActionWorld& world,
+                    const geometry::Pose2<frames::World, frames::Hand>& X_WH_start, double z,
+                    const std::vector<HandSegment>& segments, StageTimes& times) {
+  using Clock = std::chrono::steady_clock;
+  const auto ms_since = [](Clock::time_point start) {
+    return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+  };
+  ArmPath arm;
+  const PathAcceptance clear_of_statics = [&](const std::vector<Eigen::VectorXd>& waypoints) {
+    const Clock::time_point check = Clock::now();
+    arm.contacts = world.ArmAlong(waypoints);
+    times.collision_ms += ms_since(check);
+    return !arm.contacts.static_hit;
+  };
+  for (HandRoll roll : {HandRoll::kToolXUp, HandRoll::kToolXDown}) {
+    const Clock::time_point start = Clock::now();
+    arm.path = PlanHandPath(env, ToolPoseOfHand(X_WH_start, z, roll), segments, env.HomeConfiguration(),
+                            clear_of_statics, env.options().ik_attempts);
+    times.ik_ms += ms_since(start);
+    arm.reached = arm.reached || arm.path.Succeeded();
+    if (arm.path.Succeeded() && arm.path.accepted) break;
+  }
+  return arm;
 }
 
 std::vector<TimedConfiguration> Timed(const ActionEnvironment& env, const std::vector<Eigen::VectorXd>& waypoints,

@@ -11,6 +11,7 @@
 
 #include "geometry/errors/outcome.hpp"
 #include "planner/actions/action.hpp"
+#include "planner/actions/action_world.hpp"
 #include "planner/actions/environment.hpp"
 
 namespace pushgrasp::planner {
@@ -42,6 +43,20 @@ using PathAcceptance = std::function<bool(const std::vector<Eigen::VectorXd>&)>;
 HandPath PlanHandPath(const ActionEnvironment& env, const Eigen::Isometry3d& X_WT_start,
                       const std::vector<HandSegment>& segments, const Eigen::VectorXd& seed,
                       const PathAcceptance& accept = {}, int attempts = 1);
+
+/// The arm along a hand path from the hand frame X_WH_start at height z, in either roll
+/// (HandRoll: the profile is symmetric), each with up to ik_attempts IK solutions, until one is
+/// clear of `world`'s static scene. `contacts` are the last checked path's (or the first clear
+/// one's); `reached` says whether any roll had IK for the whole path. Adds its time to `times`
+/// (IK with the static checks of its paths; those checks also to collision_ms).
+struct ArmPath {
+  HandPath path;
+  Contacts contacts;
+  bool reached = false;
+};
+ArmPath PlanArmPath(const ActionEnvironment& env, const ActionWorld& world,
+                    const geometry::Pose2<frames::World, frames::Hand>& X_WH_start, double z,
+                    const std::vector<HandSegment>& segments, StageTimes& times);
 
 /// tau with times: consecutive waypoints are max_i |dq_i| / (speed_fraction v_i) apart (joints
 /// without a velocity limit count as 1 rad/s), starting at `start_time`.

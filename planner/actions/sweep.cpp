@@ -116,26 +116,14 @@ ActionResult Sweep(const ActionEnvironment& env, const std::string& object_name,
       const HandPose X_WH_approach =
           (X_WS * geometry::Pose2<frames::Sweep, frames::Sweep>{0, -options.approach_distance, 0}) * X_SH;
       const Eigen::Vector3d v(std::cos(direction.angle), std::sin(direction.angle), 0);
-      HandPath path;
-      Contacts contacts;
-      bool reached = false;
-      const PathAcceptance clear_of_statics = [&](const std::vector<Eigen::VectorXd>& waypoints) {
-        const Clock::time_point check = Clock::now();
-        contacts = world.ArmAlong(waypoints);
-        result.times.collision_ms += MsSince(check);
-        return !contacts.static_hit;
-      };
-      for (HandRoll roll : {HandRoll::kToolXUp, HandRoll::kToolXDown}) {
-        start = Clock::now();
-        path = PlanHandPath(env, ToolPoseOfHand(X_WH_approach, pushing_z, roll),
-                            {{"approach", v, options.approach_distance},
-                             {"sweep", v, distance},
-                             {"lift", Eigen::Vector3d::UnitZ(), options.lift_height}},
-                            env.HomeConfiguration(), clear_of_statics, options.ik_attempts);
-        result.times.ik_ms += MsSince(start);
-        reached = reached || path.Succeeded();
-        if (path.Succeeded() && path.accepted) break;
-      }
+      ArmPath arm = PlanArmPath(env, world, X_WH_approach, pushing_z,
+                                {{"approach", v, options.approach_distance},
+                                 {"sweep", v, distance},
+                                 {"lift", Eigen::Vector3d::UnitZ(), options.lift_height}},
+                                result.times);
+      const HandPath& path = arm.path;
+      Contacts& contacts = arm.contacts;
+      const bool reached = arm.reached;
       if (!reached) {
         log.Failed(ActionStatus::kNoIk, where + ": " + path.reason);
         direction_unreachable = true;
