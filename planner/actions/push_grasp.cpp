@@ -10,6 +10,7 @@
 #include "planner/actions/action_world.hpp"
 #include "planner/actions/hand_path.hpp"
 #include "planner/actions/internal/search_support.hpp"
+#include "planner/object_properties.hpp"
 #include "regions/volume.hpp"
 
 namespace pushgrasp::planner {
@@ -70,14 +71,8 @@ ActionResult SearchGrasp(const ActionEnvironment& env, const std::string& object
   const Clock::time_point ordering_start = Clock::now();
 
   // Apertures the object passes, largest first.
-  std::vector<double> apertures;
-  for (auto a = hand.apertures.rbegin(); a != hand.apertures.rend(); ++a) {
-    try {
-      env.PushGraspCaptureOf(object, *a);
-      apertures.push_back(*a);
-    } catch (const std::invalid_argument&) {
-    }
-  }
+  std::vector<double> apertures = FittingApertures(object.shape, hand);
+  std::reverse(apertures.begin(), apertures.end());
   if (apertures.empty()) {
     result.Fail(ActionStatus::kNoAperture, object.shape.Describe() + " fits none of the apertures of hand '" +
                                                hand.name + "'");

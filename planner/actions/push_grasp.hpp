@@ -47,8 +47,8 @@ std::vector<geometry::PolygonSet> PushGraspProfilePiecesOuter(const mechanics::H
 geometry::PolygonSet PushGraspProfileOuter(const mechanics::HandGeometry& hand, double aperture);
 
 /// Convex pieces given in a frame F, swept along F's +y over [from, to] (m of travel) and placed
-/// in the world by X_WF, as a 2.5D volume over [z0, z1]: each piece's sweep is the hull of its
-/// two ends (exact for convex pieces).
+/// in the world by X_WF, as a 2.5D volume over [z0, z1]: an outer bound of the swept area (each
+/// piece's sweep is the hull of its two ends, exact for convex pieces).
 regions::WorkspaceVolume SweptAlongYOuter(const std::vector<geometry::PolygonSet>& convex_pieces_in_frame,
                                           const geometry::RigidTransform2& X_WF, double from, double to, double z0,
                                           double z1);

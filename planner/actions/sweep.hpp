@@ -32,7 +32,9 @@ ActionResult Sweep(const ActionEnvironment& env, const std::string& object, cons
 /// where the hand's outer side meets the palm line, +y along the hand's +x.
 geometry::Pose2<frames::Hand, frames::Sweep> SweepFrameInHand(const mechanics::HandGeometry& hand, double aperture);
 
-/// nu along a sweep of distance d from the sweep frame X_WS in the world, `steps` + 1 samples.
+/// nu along a sweep of distance d from the sweep frame X_WS in the world, `steps` + 1 samples:
+/// outer bounds (SweepCapture::UncertaintyDuring moved with the sweep frame), for a U inside the
+/// sweep capture region.
 std::vector<regions::PosesAfterTravel<frames::World>> SweepUncertainty(
     const regions::SweepCapture& capture, const regions::OuterRegion<frames::World>& uncertainty,
     const geometry::Pose2<frames::World, frames::Sweep>& X_WS, double distance, int steps);
