@@ -11,4 +11,12 @@ if [ "${1:-}" = "--sanitize" ]; then build_dir=build-asan; fi
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
 export LSAN_OPTIONS=suppressions=$PWD/tests/lsan.supp:print_suppressions=0  # third-party leaks only
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-ctest --test-dir "$build_dir" --output-on-failure -j 2
+# The sanitizer run looks for memory errors, not statistics: it leaves out the tests that repeat
+# the same code on the full tabletop or at default tracing resolution (each 2-4 min under ASan;
+# the Release run keeps them), whose small-scene variants (lone can, box behind the can, bin,
+# coarse traces) it runs.
+exclude=()
+if [ "${1:-}" = "--sanitize" ]; then
+  exclude=(-E '^(Tabletop[A-Za-z]*Test\.|PushGraspTest\.FindsAPushGraspOfTheCanOnTheDefaultTabletop|GraspCommandTest\.(FindsAPushGraspOfTheTabletopCan|CanBehindTheCan)|PrecomputeCommandTest\.(FillsTheCacheOnce|UnwritableCache)|GoToActionTest\.PathIntoTheShelf|BoxCaptureTest\.ParallelOrientations|CaptureLibraryTest\.CorruptFiles)')
+fi
+ctest --test-dir "$build_dir" --output-on-failure -j 2 "${exclude[@]}"
