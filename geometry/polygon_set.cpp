@@ -259,10 +259,80 @@ bool PolygonSet::Contains(const PolygonSet& other) const {
   return rest.empty() || PolygonSetAccess::Make(std::move(rest)).Difference(*this).IsEmpty();
 }
 
+namespace {
+
+/// Whether segments ab and cd cross properly: in one point inside both, each strictly crossing
+/// the other's line.
+bool CrossProperly(const Point& a, const Point& b, const Point& c, const Point& d) {
+  const CGAL::Orientation c_side = CGAL::orientation(a, b, c), d_side = CGAL::orientation(a, b, d);
+  if (c_side == CGAL::COLLINEAR || d_side == CGAL::COLLINEAR || c_side == d_side) return false;
+  const CGAL::Orientation a_side = CGAL::orientation(c, d, a), b_side = CGAL::orientation(c, d, b);
+  return a_side != CGAL::COLLINEAR && b_side != CGAL::COLLINEAR && a_side != b_side;
+}
+
+/// A simple ring's edges with their boxes.
+struct RingEdges {
+  CGAL::Bbox_2 box;
+  std::vector<CGAL::Bbox_2> boxes;  ///< boxes[i]: edge (ring[i], ring[i + 1])
+
+  explicit RingEdges(const Polygon& ring) : box(ring.bbox()) {
+    boxes.reserve(ring.size());
+    for (std::size_t i = 0; i < ring.size(); ++i) boxes.push_back(ring[i].bbox() + ring[(i + 1) % ring.size()].bbox());
+  }
+};
+
+enum class Overlap { kNo, kYes, kUndecided };
+
+/// Whether the interiors of two simple polygons (no holes) meet, decided without Booleans when
+/// their boundaries cross properly (then, near the crossing, each interior fills a half-disc on
+/// its side of its edge, and the two half-discs overlap) or do not meet at all (then one lies
+/// inside the other or they are apart, and a vertex of each decides). Boundaries that only
+/// touch (shared vertices, collinear overlaps) are left undecided.
+Overlap SimplePolygonsOverlap(const Polygon& a, const RingEdges& a_edges, const Polygon& b, const RingEdges& b_edges) {
+  bool touch = false;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (!CGAL::do_overlap(a_edges.boxes[i], b_edges.box)) continue;
+    const Point& a0 = a[i];
+    const Point& a1 = a[(i + 1) % a.size()];
+    for (std::size_t j = 0; j < b.size(); ++j) {
+      if (!CGAL::do_overlap(a_edges.boxes[i], b_edges.boxes[j])) continue;
+      const Point& b0 = b[j];
+      const Point& b1 = b[(j + 1) % b.size()];
+      if (CrossProperly(a0, a1, b0, b1)) return Overlap::kYes;
+      touch = touch || CGAL::do_intersect(internal::Kernel::Segment_2(a0, a1), internal::Kernel::Segment_2(b0, b1));
+    }
+  }
+  if (touch) return Overlap::kUndecided;
+  const bool nested = b.bounded_side(a[0]) == CGAL::ON_BOUNDED_SIDE || a.bounded_side(b[0]) == CGAL::ON_BOUNDED_SIDE;
+  return nested ? Overlap::kYes : Overlap::kNo;
+}
+
+}  // namespace
+
 bool PolygonSet::Intersects(const PolygonSet& other) const {
   if (IsEmpty() || other.IsEmpty()) return false;
   if (!CGAL::do_overlap(BboxOf(impl_->polygons), BboxOf(other.impl_->polygons))) return false;
-  return !Intersection(other).IsEmpty();
+  // Interiors meet iff those of some pair of polygons (with holes) do: pairs apart by their
+  // boxes are skipped, pairs of simple polygons mostly decided by their edges, and only the rest
+  // go to the Boolean intersection.
+  std::vector<RingEdges> theirs;
+  theirs.reserve(other.impl_->polygons.size());
+  for (const Pwh& q : other.impl_->polygons) theirs.emplace_back(q.outer_boundary());
+  for (const Pwh& p : impl_->polygons) {
+    const RingEdges mine(p.outer_boundary());
+    for (std::size_t k = 0; k < other.impl_->polygons.size(); ++k) {
+      const Pwh& q = other.impl_->polygons[k];
+      if (!CGAL::do_overlap(mine.box, theirs[k].box)) continue;
+      Overlap overlap = Overlap::kUndecided;
+      if (!p.has_holes() && !q.has_holes())
+        overlap = SimplePolygonsOverlap(p.outer_boundary(), mine, q.outer_boundary(), theirs[k]);
+      if (overlap == Overlap::kUndecided)
+        overlap = PolygonSetAccess::Make({p}).Intersection(PolygonSetAccess::Make({q})).IsEmpty() ? Overlap::kNo
+                                                                                                 : Overlap::kYes;
+      if (overlap == Overlap::kYes) return true;
+    }
+  }
+  return false;
 }
 
 bool PolygonSet::ContainsPoint(const Vec2& p) const {

@@ -72,7 +72,9 @@ class PolygonSet {
   /// other ⊆ this (exact). Convex pieces of `other` take a fast path (edge/interior separation
   /// tests with bounding-box pruning, O(n_other * k) for k nearby edges); others a difference.
   bool Contains(const PolygonSet& other) const;
-  /// The interiors intersect (touching along edges or at points does not count). Exact.
+  /// The interiors intersect (touching along edges or at points does not count). Exact. Pairs of
+  /// hole-free polygons are decided by their edges (a proper crossing, or no contact and a vertex
+  /// inside); only touching pairs and polygons with holes take a Boolean intersection.
   bool Intersects(const PolygonSet& other) const;
   /// p lies in the closed set (boundary included). Exact for the double point p.
   bool ContainsPoint(const Vec2& p) const;

@@ -1,6 +1,7 @@
 #include "planner/actions/action_world.hpp"
 
 #include <algorithm>
+#include <numeric>
 
 #include "robot/trajectory_checks.hpp"
 
@@ -59,6 +60,8 @@ ActionWorld::ActionWorld(const ActionEnvironment& env, const std::string& acting
   }
   world_.SetRobot(env.arm().LinkMeshes());
   world_.Commit();
+  all_object_ids_.resize(object_of_id_.size());
+  std::iota(all_object_ids_.begin(), all_object_ids_.end(), 0);
   check_motion_ = std::min(env.options().max_check_motion, robot::ThinnestBody(world_));
 }
 
@@ -79,6 +82,37 @@ Contacts ActionWorld::ArmAlong(const std::vector<Eigen::VectorXd>& waypoints) co
   for (std::size_t i = 0; i < penetrated.size(); ++i)
     if (penetrated[i]) contacts.penetrated.push_back(env_.objects()[i].name);
   return contacts;
+}
+
+namespace {
+
+/// 0, n - 1, then the midpoints of ever finer halvings: every index in [0, n) once.
+std::vector<std::size_t> CoarseToFine(std::size_t n) {
+  std::vector<std::size_t> order;
+  if (n == 0) return order;
+  std::vector<bool> seen(n, false);
+  const auto visit = [&](std::size_t i) {
+    if (!seen[i]) {
+      seen[i] = true;
+      order.push_back(i);
+    }
+  };
+  visit(0);
+  visit(n - 1);
+  std::size_t stride = 1;
+  while (stride < n) stride *= 2;
+  for (; stride >= 1; stride /= 2)
+    for (std::size_t i = stride; i < n; i += 2 * stride) visit(i);
+  return order;
+}
+
+}  // namespace
+
+bool ActionWorld::ArmClearOfStatics(const std::vector<Eigen::VectorXd>& waypoints) const {
+  const std::vector<Eigen::VectorXd> dense = robot::DenseConfigurations(env_.arm(), waypoints, check_motion_);
+  for (std::size_t k : CoarseToFine(dense.size()))
+    if (!world_.RobotIsFree(env_.arm().LinkPoses(dense[k]), all_object_ids_)) return false;
+  return true;
 }
 
 Contacts ActionWorld::VolumeMeets(const regions::WorkspaceVolume& volume) const {

@@ -39,6 +39,11 @@ class ActionWorld {
   /// configurations of robot::DenseConfigurations (no point of the arm moves further than
   /// CheckMotion() between two of them).
   Contacts ArmAlong(const std::vector<Eigen::VectorXd>& waypoints) const;
+  /// Whether the arm along `waypoints` is clear of the static scene, at the same dense
+  /// configurations as ArmAlong. Stops at the first hit and visits the configurations coarse to
+  /// fine (ends, middle, quarters, ...), so a path that hits is usually refused after a few
+  /// checks: the pushing actions try several IK solutions per candidate and most hit the table.
+  bool ArmClearOfStatics(const std::vector<Eigen::VectorXd>& waypoints) const;
   /// A 2.5D volume (the hand's profile, Volume(o, nu)).
   Contacts VolumeMeets(const regions::WorkspaceVolume& volume) const;
 
@@ -54,6 +59,7 @@ class ActionWorld {
   regions::WorkspaceVolume avoid_;
   robot::CollisionWorld world_;
   std::vector<int> object_of_id_;  ///< world object id -> environment object index, -1: an avoid band
+  std::vector<int> all_object_ids_;  ///< 0 .. world objects - 1 (ignored by ArmClearOfStatics)
   double check_motion_ = 0;
 };
 

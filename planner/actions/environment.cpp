@@ -104,25 +104,30 @@ namespace {
 /// volume (every footprint lies within the bounding radius of its pose's position).
 constexpr std::size_t kManySlices = 32;
 
-geometry::PolygonSet FootprintsOuter(const ObjectState& object, const regions::OuterRegion<frames::World>& poses) {
+}  // namespace
+
+geometry::PolygonSet FootprintAreaOuter(const ObjectState& object, const regions::OuterRegion<frames::World>& poses) {
   if (poses.slices().size() > kManySlices)
     return poses.Projection().DilatedByDisk(object.shape.BoundingRadius(), geometry::Bound::kOuter);
   return regions::FootprintVolumeOuter(object.shape, poses);
 }
 
-}  // namespace
-
 regions::WorkspaceVolume ObjectVolumeOuter(const ObjectState& object, const regions::OuterRegion<frames::World>& poses,
                                            double support_z) {
   if (poses.IsEmpty()) return {};
-  return regions::WorkspaceVolume::Prism(FootprintsOuter(object, poses), support_z,
+  return regions::WorkspaceVolume::Prism(FootprintAreaOuter(object, poses), support_z,
                                          support_z + object.shape.height());
 }
 
 bool CertainlyInGoal(const ObjectState& object, const regions::OuterRegion<frames::World>& nu_last, double support_z,
                      const GoalSpec& goal) {
   if (nu_last.IsEmpty()) return true;
-  const geometry::PolygonSet volume = FootprintsOuter(object, nu_last);
+  return AreaCertainlyInGoal(object, FootprintAreaOuter(object, nu_last), support_z, goal);
+}
+
+bool AreaCertainlyInGoal(const ObjectState& object, const geometry::PolygonSet& volume, double support_z,
+                         const GoalSpec& goal) {
+  if (volume.IsEmpty()) return true;
   const geometry::PolygonSet ngr = goal.ngr.AreaOverlapping(support_z, support_z + object.shape.height());
   if (!ngr.IsEmpty() && ngr.Intersects(volume)) return false;
   for (const regions::SupportSurface& support : goal.supports)

@@ -145,6 +145,11 @@ Eigen::Isometry3d ToolPoseOfHand(const geometry::Pose2<frames::World, frames::Ha
 /// at `origin`.
 geometry::Pose2<frames::World, frames::Hand> HandFrame(const geometry::Vec2& origin, double direction);
 
+/// The area Volume(o, R) covers (an outer bound of the union of the footprints of R's poses).
+/// Footprints move rigidly with their poses, so the area of X R is X applied to R's: a search may
+/// compute it once in the hand frame and move it.
+geometry::PolygonSet FootprintAreaOuter(const ObjectState& object, const regions::OuterRegion<frames::World>& poses);
+
 /// Volume(o, R) as a 2.5D prism over the object's support: FootprintVolumeOuter x [z, z + h].
 regions::WorkspaceVolume ObjectVolumeOuter(const ObjectState& object, const regions::OuterRegion<frames::World>& poses,
                                            double support_z);
@@ -155,5 +160,8 @@ regions::WorkspaceVolume ObjectVolumeOuter(const ObjectState& object, const regi
 /// a stable pose outside the NGR (the footprint volume bounds every footprint).
 bool CertainlyInGoal(const ObjectState& object, const regions::OuterRegion<frames::World>& nu_last, double support_z,
                      const GoalSpec& goal);
+/// CertainlyInGoal for nu[last]'s footprint area (FootprintAreaOuter), already computed.
+bool AreaCertainlyInGoal(const ObjectState& object, const geometry::PolygonSet& area, double support_z,
+                         const GoalSpec& goal);
 
 }  // namespace pushgrasp::planner

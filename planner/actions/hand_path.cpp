@@ -22,9 +22,12 @@ Eigen::VectorXd RandomConfiguration(const robot::KinematicChain& chain, std::uin
   return q;
 }
 
-/// The path from one IK solution of the start pose.
+/// The path from one IK solution of the start pose; when `accept` refuses the start
+/// configuration alone, the path stops there (accepted false: most refused paths are refused at
+/// their start, and the straight lines cost more than the IK).
 HandPath PathFrom(const ActionEnvironment& env, const Eigen::Isometry3d& X_WT_start,
-                  const std::vector<HandSegment>& segments, const Eigen::VectorXd& seed, std::uint64_t ik_seed) {
+                  const std::vector<HandSegment>& segments, const Eigen::VectorXd& seed, std::uint64_t ik_seed,
+                  const PathAcceptance& accept) {
   const robot::Arm& arm = env.arm();
   const Eigen::Isometry3d X_BW = arm.base().inverse();
   HandPath path;
@@ -36,6 +39,10 @@ HandPath PathFrom(const ActionEnvironment& env, const Eigen::Isometry3d& X_WT_st
     return path;
   }
   path.waypoints.push_back(ik.q);
+  if (accept && !accept(path.waypoints)) {
+    path.accepted = false;
+    return path;
+  }
   for (const HandSegment& segment : segments) {
     if (segment.distance <= 0) continue;
     const Eigen::Vector3d direction_in_base = X_BW.linear() * segment.direction.normalized();
@@ -58,21 +65,25 @@ HandPath PathFrom(const ActionEnvironment& env, const Eigen::Isometry3d& X_WT_st
 
 HandPath PlanHandPath(const ActionEnvironment& env, const Eigen::Isometry3d& X_WT_start,
                       const std::vector<HandSegment>& segments, const Eigen::VectorXd& seed,
-                      const PathAcceptance& accept, int attempts) {
+                      const PathAcceptance& accept, int attempts, WarmStarts* warm) {
   HandPath best;
   best.Fail(HandPathStatus::kNoIk, "no IK attempt");
   bool reached = false;
-  for (int attempt = 0; attempt < std::max(1, attempts); ++attempt) {
+  attempts = std::max(1, attempts);
+  if (warm && static_cast<int>(warm->size()) < attempts) warm->resize(attempts);
+  for (int attempt = 0; attempt < attempts; ++attempt) {
     // Later attempts start from a random configuration, so they find other solutions.
-    const Eigen::VectorXd start =
+    Eigen::VectorXd start =
         attempt == 0 ? seed : RandomConfiguration(env.arm().chain(), env.options().ik.seed + attempt);
-    HandPath path = PathFrom(env, X_WT_start, segments, start, env.options().ik.seed + attempt);
+    if (warm && (*warm)[attempt].size() == start.size()) start = (*warm)[attempt];
+    HandPath path = PathFrom(env, X_WT_start, segments, start, env.options().ik.seed + attempt, accept);
+    if (warm && !path.waypoints.empty()) (*warm)[attempt] = path.waypoints.front();
     if (!path.Succeeded()) {
       if (!reached) best = std::move(path);
       continue;
     }
     reached = true;
-    path.accepted = !accept || accept(path.waypoints);
+    path.accepted = path.accepted && (!accept || accept(path.waypoints));
     best = std::move(path);
     if (best.accepted) break;
   }
@@ -81,7 +92,7 @@ HandPath PlanHandPath(const ActionEnvironment& env, const Eigen::Isometry3d& X_W
 
 ArmPath PlanArmPath(const ActionEnvironment& env, const ActionWorld& world,
                     const geometry::Pose2<frames::World, frames::Hand>& X_WH_start, double z,
-                    const std::vector<HandSegment>& segments, StageTimes& times) {
+                    const std::vector<HandSegment>& segments, StageTimes& times, ArmWarmStarts* warm) {
   using Clock = std::chrono::steady_clock;
   const auto ms_since = [](Clock::time_point start) {
     return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
@@ -89,17 +100,26 @@ ArmPath PlanArmPath(const ActionEnvironment& env, const ActionWorld& world,
   ArmPath arm;
   const PathAcceptance clear_of_statics = [&](const std::vector<Eigen::VectorXd>& waypoints) {
     const Clock::time_point check = Clock::now();
-    arm.contacts = world.ArmAlong(waypoints);
+    const bool clear = world.ArmClearOfStatics(waypoints);
     times.collision_ms += ms_since(check);
-    return !arm.contacts.static_hit;
+    return clear;
   };
   for (HandRoll roll : {HandRoll::kToolXUp, HandRoll::kToolXDown}) {
     const Clock::time_point start = Clock::now();
+    WarmStarts* roll_warm = warm ? &warm->by_roll[roll == HandRoll::kToolXUp ? 0 : 1] : nullptr;
     arm.path = PlanHandPath(env, ToolPoseOfHand(X_WH_start, z, roll), segments, env.HomeConfiguration(),
-                            clear_of_statics, env.options().ik_attempts);
+                            clear_of_statics, env.options().ik_attempts, roll_warm);
     times.ik_ms += ms_since(start);
     arm.reached = arm.reached || arm.path.Succeeded();
     if (arm.path.Succeeded() && arm.path.accepted) break;
+  }
+  if (arm.path.Succeeded() && arm.path.accepted) {
+    // Only the path that is kept pays for the full check (avoidVol and the penetrated objects).
+    const Clock::time_point check = Clock::now();
+    arm.contacts = world.ArmAlong(arm.path.waypoints);
+    times.collision_ms += ms_since(check);
+  } else {
+    arm.contacts.static_hit = arm.reached;
   }
   return arm;
 }

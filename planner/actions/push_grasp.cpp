@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <optional>
 #include <stdexcept>
 
 #include "planner/actions/action_world.hpp"
@@ -50,6 +51,21 @@ regions::WorkspaceVolume SweptAlongYOuter(const std::vector<PolygonSet>& convex_
 namespace {
 
 enum class GraspMode { kPush, kDirect };
+
+/// What the hand's profile pieces (convex, in the hand frame) meet when swept from X_WH along
+/// its +y over [from, to]: each piece's swept hull on its own (their union is SweptProfileOuter;
+/// testing the pieces spares building it).
+Contacts SweptPiecesMeet(const ActionEnvironment& env, const ActionWorld& world,
+                         const std::vector<PolygonSet>& pieces_in_hand, const HandPose& X_WH, double from, double to,
+                         double z0, double z1) {
+  const geometry::RigidTransform2 X = X_WH.ToExact();
+  Contacts contacts;
+  for (const PolygonSet& piece : pieces_in_hand) {
+    const PolygonSet swept = piece.Translated({0, from}).Union(piece.Translated({0, to})).ConvexHull().Transformed(X);
+    contacts.Merge(world.VolumeMeets(regions::WorkspaceVolume::Prism(swept, z0, z1)), env.objects());
+  }
+  return contacts;
+}
 
 /// One hand placement to try: where the hand starts its final straight motion, how far it moves
 /// and what the object does meanwhile.
@@ -116,6 +132,10 @@ ActionResult SearchGrasp(const ActionEnvironment& env, const std::string& object
     action.penetrated = contacts.penetrated;
     return action;
   };
+  ArmWarmStarts warm;
+  // Per aperture: nu's last region's footprint area in the hand frame (the hand at the origin).
+  std::vector<std::optional<PolygonSet>> last_area_in_hand(apertures.size());
+  const bool u_in_goal = mode == GraspMode::kDirect && CertainlyInGoal(object, object.uncertainty, support_z, goal);
   for (const internal::Direction& direction : directions) {
     const HandPose X_WH0 = HandFrame(object.estimate, direction.angle);
     bool direction_unreachable = false;
@@ -158,67 +178,89 @@ ActionResult SearchGrasp(const ActionEnvironment& env, const std::string& object
           placement.approach = back_off + options.approach_distance;
         }
         const double d = placement.distance;
-
-        // The arm: approach, push, lift, in either roll, with a path clear of the static scene.
-        const HandPose X_WH_approach =
-            placement.X_WH * geometry::Pose2<frames::Hand, frames::Hand>{0, -placement.approach, 0};
         const Eigen::Vector3d v(std::cos(direction.angle), std::sin(direction.angle), 0);
-        ArmPath arm = PlanArmPath(env, world, X_WH_approach, pushing_z,
-                                  {{"approach", v, placement.approach},
-                                   {"push", v, d},
-                                   {"lift", Eigen::Vector3d::UnitZ(), options.lift_height}},
-                                  result.times);
-        const HandPath& path = arm.path;
-        Contacts& contacts = arm.contacts;
-        const bool reached = arm.reached;
-        if (!reached) {
-          log.Failed(ActionStatus::kNoIk, where + ": " + path.reason);
-          // Nearby offsets and apertures need nearly the same arm poses.
-          direction_unreachable = true;
-          break;
-        }
-        if (contacts.static_hit) {
-          log.Failed(ActionStatus::kCollidesWithAvoid, where + ": the arm meets the static scene");
-          continue;
-        }
-        // The hand's pushing profile over approach and push (2.5D).
+        // Cheapest refusals first: the goal test on nu's last region, the hand's profile against
+        // avoidVol (2.5D), and only then the arm (IK, the most common refusal, and the costliest)
+        // and Volume(o, nu) at every sampled travel.
         start = Clock::now();
-        contacts.Merge(world.VolumeMeets(SweptProfileOuter(profile, placement.X_WH, -placement.approach, d, band_z0,
-                                                           band_z1)),
-                       env.objects());
-        result.times.collision_ms += MsSince(start);
-        if (!contacts.Free()) {
-          log.Failed(ActionStatus::kCollidesWithAvoid, where + ": the arm or the hand meets avoidVol");
-          // nu would only add to the penetrated objects.
-          log.Candidate(make_action(path, {{0.0, object.uncertainty}}, direction, aperture, offset, placement,
-                                     contacts));
-          continue;
-        }
-
-        // nu along the push (direct grasps: the object does not move), its last region inside G.
-        start = Clock::now();
-        std::vector<regions::PosesAfterTravel<frames::World>> nu{{0.0, object.uncertainty}};
+        const auto nu_at = [&](const regions::PosesAfterTravel<frames::Hand>& during) {
+          const HandPose X_WHs = placement.X_WH * geometry::Pose2<frames::Hand, frames::Hand>{0, during.travel, 0};
+          return regions::PosesAfterTravel<frames::World>{during.travel, during.region.ChangedFrame(X_WHs)};
+        };
+        // nu's last region is the same in the hand at the end of every push (C(a, 0) and the
+        // object in the hand): its footprint area, once per aperture, moves with the hand. Direct
+        // grasps leave the object at U.
+        bool in_goal = u_in_goal;
         if (mode == GraspMode::kPush) {
-          const int steps = std::max(1, static_cast<int>(std::ceil(d / options.nu_step)));
-          for (const auto& during : env.PushGraspCaptureOf(object, aperture).UncertaintyDuringPush(d, steps)) {
-            if (during.travel == 0) continue;
-            const HandPose X_WHs = placement.X_WH * geometry::Pose2<frames::Hand, frames::Hand>{0, during.travel, 0};
-            nu.push_back({during.travel, during.region.ChangedFrame(X_WHs)});
+          if (!last_area_in_hand[a]) {
+            const regions::OuterRegion<frames::Hand> last =
+                env.PushGraspCaptureOf(object, aperture).UncertaintyDuringPush(0, 1).back().region;
+            last_area_in_hand[a] = FootprintAreaOuter(object, last.ChangedFrame(HandPose{0, 0, 0}));
           }
+          const HandPose X_WH_end = placement.X_WH * geometry::Pose2<frames::Hand, frames::Hand>{0, d, 0};
+          in_goal = AreaCertainlyInGoal(object, last_area_in_hand[a]->Transformed(X_WH_end.ToExact()), support_z, goal);
         }
-        const bool in_goal = CertainlyInGoal(object, nu.back().region, support_z, goal);
         result.times.capture_ms += MsSince(start);
         if (!in_goal) {
           log.Failed(ActionStatus::kNotInGoal, where + ": nu's last region is not certainly inside G");
           continue;
         }
+        // The hand's pushing profile over approach and push (2.5D).
+        start = Clock::now();
+        Contacts contacts = SweptPiecesMeet(env, world, profile, placement.X_WH, -placement.approach, d, band_z0, band_z1);
+        result.times.collision_ms += MsSince(start);
+        const bool hand_free = contacts.Free();
+        // A refused candidate is planned on only when it may be the best one kept (fewest
+        // penetrated objects): its arm adds to them.
+        if (!hand_free && !log.MayKeep(contacts.penetrated.size())) {
+          log.Failed(ActionStatus::kCollidesWithAvoid, where + ": the hand meets avoidVol");
+          continue;
+        }
+
+        // The arm: approach, push, lift, in either roll, with a path clear of the static scene.
+        const HandPose X_WH_approach =
+            placement.X_WH * geometry::Pose2<frames::Hand, frames::Hand>{0, -placement.approach, 0};
+        ArmPath arm = PlanArmPath(env, world, X_WH_approach, pushing_z,
+                                  {{"approach", v, placement.approach},
+                                   {"push", v, d},
+                                   {"lift", Eigen::Vector3d::UnitZ(), options.lift_height}},
+                                  result.times, &warm);
+        if (!arm.reached) {
+          log.Failed(ActionStatus::kNoIk, where + ": " + arm.path.reason);
+          // Nearby offsets and apertures need nearly the same arm poses.
+          direction_unreachable = true;
+          break;
+        }
+        if (arm.contacts.static_hit) {
+          log.Failed(ActionStatus::kCollidesWithAvoid, where + ": the arm meets the static scene");
+          continue;
+        }
+        contacts.Merge(arm.contacts, env.objects());
+        if (!contacts.Free()) {
+          log.Failed(ActionStatus::kCollidesWithAvoid,
+                     where + (hand_free ? ": the arm meets avoidVol" : ": the hand meets avoidVol"));
+          // nu would only add to the penetrated objects.
+          log.Candidate(make_action(arm.path, {{0.0, object.uncertainty}}, direction, aperture, offset, placement,
+                                    contacts));
+          continue;
+        }
+
+        // nu along the push (direct grasps: the object does not move).
+        start = Clock::now();
+        std::vector<regions::PosesAfterTravel<frames::World>> nu{{0.0, object.uncertainty}};
+        if (mode == GraspMode::kPush) {
+          const int steps = std::max(1, static_cast<int>(std::ceil(d / options.nu_step)));
+          for (const auto& during : env.PushGraspCaptureOf(object, aperture).UncertaintyDuringPush(d, steps))
+            if (during.travel > 0) nu.push_back(nu_at(during));
+        }
+        result.times.capture_ms += MsSince(start);
         start = Clock::now();
         for (const auto& sample : nu) {
           contacts.Merge(world.VolumeMeets(ObjectVolumeOuter(object, sample.region, support_z)), env.objects());
           if (contacts.avoid_hit) break;
         }
         result.times.collision_ms += MsSince(start);
-        Action action = make_action(path, std::move(nu), direction, aperture, offset, placement, contacts);
+        Action action = make_action(arm.path, std::move(nu), direction, aperture, offset, placement, contacts);
         if (contacts.Free()) {
           result.action = std::move(action);
           return result;

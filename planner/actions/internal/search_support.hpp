@@ -32,6 +32,8 @@ class FailureLog {
   void Failed(ActionStatus status, std::string reason);
   /// Keeps `candidate` as the best if it penetrates fewer objects than the best so far.
   void Candidate(Action candidate);
+  /// Whether a candidate penetrating at least `penetrated` objects could still be kept.
+  bool MayKeep(std::size_t penetrated) const { return !best_ || penetrated < best_->penetrated.size(); }
   /// Writes the failure and the best candidate into `result`.
   void Into(ActionResult& result);
 

@@ -79,6 +79,30 @@ RC_GTEST_PROP(Containment, GeneralSetsAgreeWithDifference, ()) {
   RC_ASSERT(contained == a.Difference(b).IsEmpty());
 }
 
+RC_GTEST_PROP(Intersects, AgreesWithTheIntersectionOfGeneralSets, ()) {
+  // Sets with several components and holes, nudged so that edges often touch or overlap.
+  const PolygonSet a = *GenPolygonSet();
+  const PolygonSet b = (*GenPolygonSet()).Translated(*GenNudge());
+  const bool meets = a.Intersects(b);
+  RC_CLASSIFY(meets);
+  RC_ASSERT(meets == !a.Intersection(b).IsEmpty());
+  RC_ASSERT(meets == b.Intersects(a));
+}
+
+RC_GTEST_PROP(Intersects, AgreesWithTheIntersectionOfTouchingPieces, ()) {
+  // A fan triangle of a star against the rest of the star: they share edges exactly (no
+  // overlap) until the nudge moves the triangle in or out; nested and crossing cases too.
+  const StarPolygon star = *GenStarPolygon();
+  const PolygonSet& piece = star.fan[*rc::gen::inRange<std::size_t>(0, star.fan.size())];
+  const PolygonSet rest = star.set.Difference(piece);
+  RC_PRE(!rest.IsEmpty());
+  const PolygonSet a = piece.Translated(*GenNudge());
+  const bool meets = a.Intersects(rest);
+  RC_CLASSIFY(meets);
+  RC_ASSERT(meets == !a.Intersection(rest).IsEmpty());
+  RC_ASSERT(star.set.Intersects(a) == !star.set.Intersection(a).IsEmpty());
+}
+
 RC_GTEST_PROP(Minkowski, ConvexSumEqualsHullOfVertexSums, ()) {
   const PolygonSet a = *GenConvexPolygon(), b = *GenConvexPolygon();
   const Ring2d ra = a.ToDoubles()[0].outer, rb = b.ToDoubles()[0].outer;
