@@ -34,3 +34,15 @@ target_compile_definitions(robot_bench PRIVATE PUSHGRASP_SOURCE_DATA_DIR="${PROJ
 if(PUSHGRASP_BUILD_TESTS AND NOT PUSHGRASP_SANITIZE)
   add_test(NAME robot_bench_smoke COMMAND robot_bench --quick)
 endif()
+
+# The action library on the default scene: the push-grasp search of the can (warm and cold,
+# split into stages), the direct grasp and a PickUp. The smoke run fails if the can is no longer
+# push-graspable.
+add_executable(action_bench action_bench.cpp)
+target_link_libraries(action_bench PRIVATE pushgrasp::planner pushgrasp::planner_io nlohmann_json::nlohmann_json
+  pushgrasp_warnings)
+target_compile_definitions(action_bench PRIVATE PUSHGRASP_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+  PUSHGRASP_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
+if(PUSHGRASP_BUILD_TESTS AND NOT PUSHGRASP_SANITIZE)
+  add_test(NAME action_bench_smoke COMMAND action_bench --quick)
+endif()

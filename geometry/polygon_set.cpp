@@ -406,6 +406,21 @@ PolygonSet PolygonSet::ConvexHull() const {
   return PolygonSetAccess::Make({Pwh(hull)});
 }
 
+PolygonSet PolygonSet::SweptHull(const Vec2& from, const Vec2& to) const {
+  const internal::Vector a(from.x(), from.y()), b(to.x(), to.y());
+  std::vector<Point> points;
+  for (const Pwh& pwh : impl_->polygons) {
+    for (const Point& p : pwh.outer_boundary().vertices()) {
+      points.push_back(p + a);
+      points.push_back(p + b);
+    }
+  }
+  if (points.empty()) return {};
+  Polygon hull;
+  CGAL::convex_hull_2(points.begin(), points.end(), std::back_inserter(hull));
+  return PolygonSetAccess::Make({Pwh(hull)});
+}
+
 PolygonSet PolygonSet::ConvexHullOf(const std::vector<Vec2>& points) {
   std::vector<Point> exact;
   for (const Vec2& p : points) {

@@ -97,6 +97,9 @@ class PolygonSet {
 
   /// The convex hull (exact).
   PolygonSet ConvexHull() const;
+  /// The convex hull of the set translated by `from` and by `to`: what a convex set sweeps moving
+  /// straight from one offset to the other (exact, no Boolean operation).
+  PolygonSet SweptHull(const Vec2& from, const Vec2& to) const;
   /// The convex hull of points (exact). Throws InvalidGeometry if they are all collinear.
   static PolygonSet ConvexHullOf(const std::vector<Vec2>& points);
   /// The Minkowski sum P ⊕ Q = { p + q } (exact), pair by pair of polygons: convex pairs by an

@@ -60,6 +60,20 @@ ActionWorld::ActionWorld(const ActionEnvironment& env, const std::string& acting
   }
   world_.SetRobot(env.arm().LinkMeshes());
   world_.Commit();
+  const auto add_boxes = [&](const regions::WorkspaceVolume& volume) {
+    for (const regions::HeightBand& band : volume.bands())
+      for (const geometry::PolygonWithHoles2d& polygon : band.area.ToDoubles()) {
+        geometry::Box2d box;
+        for (const geometry::Vec2& p : polygon.outer) box.Extend(p);
+        // ToDoubles rounds to nearest: widen by far more than that.
+        box.min -= geometry::Vec2::Constant(1e-9);
+        box.max += geometry::Vec2::Constant(1e-9);
+        boxes_.push_back({box, band.z0, band.z1});
+      }
+  };
+  add_boxes(avoid_);
+  for (const ObjectState& object : env.objects())
+    if (object.name != acting) add_boxes(env.UncertaintyVolumeOf(object));
   all_object_ids_.resize(object_of_id_.size());
   std::iota(all_object_ids_.begin(), all_object_ids_.end(), 0);
   check_motion_ = std::min(env.options().max_check_motion, robot::ThinnestBody(world_));
@@ -113,6 +127,16 @@ bool ActionWorld::ArmClearOfStatics(const std::vector<Eigen::VectorXd>& waypoint
   for (std::size_t k : CoarseToFine(dense.size()))
     if (!world_.RobotIsFree(env_.arm().LinkPoses(dense[k]), all_object_ids_)) return false;
   return true;
+}
+
+bool ActionWorld::MayMeet(const geometry::Box2d& box, double z0, double z1) const {
+  for (const BoxedBand& band : boxes_) {
+    if (band.z1 <= z0 || z1 <= band.z0) continue;
+    if (box.min.x() <= band.box.max.x() && band.box.min.x() <= box.max.x() && box.min.y() <= band.box.max.y() &&
+        band.box.min.y() <= box.max.y())
+      return true;
+  }
+  return false;
 }
 
 Contacts ActionWorld::VolumeMeets(const regions::WorkspaceVolume& volume) const {

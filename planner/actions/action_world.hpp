@@ -44,6 +44,10 @@ class ActionWorld {
   /// fine (ends, middle, quarters, ...), so a path that hits is usually refused after a few
   /// checks: the pushing actions try several IK solutions per candidate and most hit the table.
   bool ArmClearOfStatics(const std::vector<Eigen::VectorXd>& waypoints) const;
+  /// Whether a volume within `box` x [z0, z1] may meet avoidVol or another object's volume: false
+  /// only when the box misses the bounding box of every one of their polygons over that height
+  /// (then VolumeMeets finds nothing). Lets a search skip building a volume it would only test.
+  bool MayMeet(const geometry::Box2d& box, double z0, double z1) const;
   /// A 2.5D volume (the hand's profile, Volume(o, nu)).
   Contacts VolumeMeets(const regions::WorkspaceVolume& volume) const;
 
@@ -60,6 +64,11 @@ class ActionWorld {
   robot::CollisionWorld world_;
   std::vector<int> object_of_id_;  ///< world object id -> environment object index, -1: an avoid band
   std::vector<int> all_object_ids_;  ///< 0 .. world objects - 1 (ignored by ArmClearOfStatics)
+  struct BoxedBand {
+    geometry::Box2d box;
+    double z0, z1;
+  };
+  std::vector<BoxedBand> boxes_;  ///< every polygon of avoidVol and of the other objects' volumes
   double check_motion_ = 0;
 };
 

@@ -44,7 +44,7 @@ regions::WorkspaceVolume SweptAlongYOuter(const std::vector<PolygonSet>& convex_
                                           double z1) {
   std::vector<PolygonSet> swept;
   for (const PolygonSet& piece : convex_pieces_in_frame)
-    swept.push_back(piece.Translated({0, from}).Union(piece.Translated({0, to})).ConvexHull().Transformed(X_WF));
+    swept.push_back(piece.SweptHull({0, from}, {0, to}).Transformed(X_WF));
   return regions::WorkspaceVolume::Prism(PolygonSet::UnionOf(swept), z0, z1);
 }
 
@@ -61,7 +61,7 @@ Contacts SweptPiecesMeet(const ActionEnvironment& env, const ActionWorld& world,
   const geometry::RigidTransform2 X = X_WH.ToExact();
   Contacts contacts;
   for (const PolygonSet& piece : pieces_in_hand) {
-    const PolygonSet swept = piece.Translated({0, from}).Union(piece.Translated({0, to})).ConvexHull().Transformed(X);
+    const PolygonSet swept = piece.SweptHull({0, from}, {0, to}).Transformed(X);
     contacts.Merge(world.VolumeMeets(regions::WorkspaceVolume::Prism(swept, z0, z1)), env.objects());
   }
   return contacts;
@@ -101,11 +101,20 @@ ActionResult SearchGrasp(const ActionEnvironment& env, const std::string& object
       env, object, options.directions, hand.palm_width / 2 + hand.finger_radius,
       hand.finger_length + options.back_off_margin + options.approach_distance + hand.wrist_length,
       hand.finger_length + 0.1);
-  // Direct grasps: the estimate at the middle depth of the direct-grasp region.
+  // Per aperture: the hand's profile pieces; direct grasps: the direct-grasp region and the
+  // middle of its depth, where the estimate goes (none when the region is empty).
+  std::vector<std::vector<PolygonSet>> profiles;
+  for (double aperture : apertures) profiles.push_back(PushGraspProfilePiecesOuter(hand, aperture));
   std::vector<regions::InnerRegion<frames::Hand>> direct_regions;
-  if (mode == GraspMode::kDirect)
-    for (double aperture : apertures)
+  std::vector<std::optional<double>> direct_depths;
+  if (mode == GraspMode::kDirect) {
+    for (double aperture : apertures) {
       direct_regions.push_back(regions::DirectGraspRegionInner(object.shape, hand, aperture));
+      geometry::Box2d box;
+      for (const regions::Slice& slice : direct_regions.back().slices()) box.Extend(slice.xy.Bounds());
+      direct_depths.push_back(box.IsEmpty() ? std::nullopt : std::optional<double>((box.min.y() + box.max.y()) / 2));
+    }
+  }
   result.times.ordering_ms += MsSince(ordering_start);
 
   const ActionWorld world(env, object.name, avoid);
@@ -138,24 +147,36 @@ ActionResult SearchGrasp(const ActionEnvironment& env, const std::string& object
   const bool u_in_goal = mode == GraspMode::kDirect && CertainlyInGoal(object, object.uncertainty, support_z, goal);
   for (const internal::Direction& direction : directions) {
     const HandPose X_WH0 = HandFrame(object.estimate, direction.angle);
+    // U in the hand frame at the estimate, once per direction (the rotation is the costly part;
+    // backing off only translates it).
+    const Clock::time_point rotate_start = Clock::now();
+    const regions::OuterRegion<frames::Hand> u_at_estimate = object.uncertainty.ChangedFrame(X_WH0.Inverse());
+    result.times.capture_ms += MsSince(rotate_start);
     bool direction_unreachable = false;
     for (std::size_t a = 0; a < apertures.size() && !direction_unreachable; ++a) {
       const double aperture = apertures[a];
-      const std::vector<PolygonSet> profile = PushGraspProfilePiecesOuter(hand, aperture);
+      const std::vector<PolygonSet>& profile = profiles[a];
       // The hand at offset 0: backed off until it clears Volume(o, U) (push-grasps), or with the
       // estimate at the middle depth of the direct-grasp region (direct grasps).
       double depth = 0;
       if (mode == GraspMode::kDirect) {
-        const geometry::Box2d box = direct_regions[a].Projection().Bounds();
-        if (box.IsEmpty()) continue;
-        depth = (box.min.y() + box.max.y()) / 2;
+        if (!direct_depths[a]) continue;
+        depth = *direct_depths[a];
       }
       const double back_off = std::max(0.0, hand.finger_length + options.back_off_margin - direction.lowest - depth);
-      const HandPose X_WH_lateral0 =
-          X_WH0 * geometry::Pose2<frames::Hand, frames::Hand>{0, mode == GraspMode::kPush ? -back_off : -depth, 0};
-      // U in that frame: positions map exactly; lateral offsets only translate it.
-      const regions::OuterRegion<frames::Hand> u_in_hand0 = object.uncertainty.ChangedFrame(X_WH_lateral0.Inverse());
+      const double behind = mode == GraspMode::kPush ? back_off : depth;
+      const HandPose X_WH_lateral0 = X_WH0 * geometry::Pose2<frames::Hand, frames::Hand>{0, -behind, 0};
+      // U in that frame: positions map exactly; the hand's moves along its axes only translate it.
+      const regions::OuterRegion<frames::Hand> u_in_hand0 = u_at_estimate.Translated({0, behind});
+      // A capture test's necessary condition, for nothing: a pose whose footprint misses the
+      // strip the fingers sweep, |x| < a/2 + finger radius + the object's bounding radius, is
+      // never pushed between them (the palm, if wider, pushes it outside a finger), and neither
+      // is it inside the direct-grasp region.
+      geometry::Box2d u_box0;
+      for (const regions::Slice& slice : u_in_hand0.slices()) u_box0.Extend(slice.xy.Bounds());
+      const double reach = aperture / 2 + hand.finger_radius + object.shape.BoundingRadius();
       for (double offset : internal::LateralOffsets(0, -aperture, aperture, options.lateral_step)) {
+        if (u_box0.min.x() - offset <= -reach || u_box0.max.x() - offset >= reach) continue;
         ++result.times.candidates;
         const std::string where =
             internal::DirectionName(direction.angle) + ", aperture " + Metres(aperture) + ", offset " + Metres(offset);
@@ -256,6 +277,14 @@ ActionResult SearchGrasp(const ActionEnvironment& env, const std::string& object
         result.times.capture_ms += MsSince(start);
         start = Clock::now();
         for (const auto& sample : nu) {
+          // Every footprint lies within the bounding radius of its pose's position; the margin
+          // covers the outer polygons' excess over the discs they bound.
+          geometry::Box2d box;
+          for (const regions::Slice& slice : sample.region.slices()) box.Extend(slice.xy.Bounds());
+          const double margin = 1.1 * object.shape.BoundingRadius() + 1e-3;
+          box.min -= geometry::Vec2::Constant(margin);
+          box.max += geometry::Vec2::Constant(margin);
+          if (!world.MayMeet(box, support_z, support_z + object.shape.height())) continue;
           contacts.Merge(world.VolumeMeets(ObjectVolumeOuter(object, sample.region, support_z)), env.objects());
           if (contacts.avoid_hit) break;
         }

@@ -103,6 +103,12 @@ RC_GTEST_PROP(Intersects, AgreesWithTheIntersectionOfTouchingPieces, ()) {
   RC_ASSERT(star.set.Intersects(a) == !star.set.Intersection(a).IsEmpty());
 }
 
+RC_GTEST_PROP(SweptHull, EqualsTheHullOfTheUnionOfBothCopies, ()) {
+  const PolygonSet a = *GenPolygonSet();
+  const Vec2 from = *GenPoint(), to = *GenPoint();
+  RC_ASSERT(a.SweptHull(from, to) == a.Translated(from).Union(a.Translated(to)).ConvexHull());
+}
+
 RC_GTEST_PROP(Minkowski, ConvexSumEqualsHullOfVertexSums, ()) {
   const PolygonSet a = *GenConvexPolygon(), b = *GenConvexPolygon();
   const Ring2d ra = a.ToDoubles()[0].outer, rb = b.ToDoubles()[0].outer;
