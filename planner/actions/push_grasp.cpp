@@ -28,9 +28,9 @@ std::vector<PolygonSet> PushGraspProfilePiecesOuter(const mechanics::HandGeometr
   for (const mechanics::RoundedSegment& part : hand.PushGraspProfile(aperture).parts) {
     // A part of radius 0 (the palm line) is bounded by a thin capsule around it.
     const double radius = std::max(part.radius, 1e-4);
+    // The capsule's hull: its end disc swept to the other end.
     const PolygonSet a = PolygonSet::Disk(part.a, radius, mechanics::kCircleSides, geometry::Bound::kOuter);
-    const PolygonSet b = PolygonSet::Disk(part.b, radius, mechanics::kCircleSides, geometry::Bound::kOuter);
-    pieces.push_back(a.Union(b).ConvexHull());
+    pieces.push_back(a.SweptHull(Vec2::Zero(), part.b - part.a));
   }
   return pieces;
 }
