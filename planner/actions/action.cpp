@@ -16,6 +16,7 @@ std::string ToString(ActionStatus status) {
   switch (status) {
     case ActionStatus::kSucceeded: return "succeeded";
     case ActionStatus::kNoAperture: return "no aperture fits";
+    case ActionStatus::kNotLiftable: return "not liftable";
     case ActionStatus::kNotCapturable: return "not capturable";
     case ActionStatus::kNotInGoal: return "not in the goal region";
     case ActionStatus::kNoIk: return "no IK";

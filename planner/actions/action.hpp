@@ -29,13 +29,14 @@ std::string ToString(ActionKind kind);
 enum class ActionStatus {
   kSucceeded,
   kNoAperture,        ///< the object fits none of the hand's apertures (push-grasp, pickup)
+  kNotLiftable,       ///< pickup: the object is heavier than the arm's payload, or not movable
   kNotCapturable,     ///< U is not inside any capture region within the longest push
   kNotInGoal,         ///< nu's last region is not certainly inside G
   kNoIk,              ///< no arm configuration for some hand pose of the path
   kCollidesWithAvoid, ///< Volume(robot, tau) or Volume(o, nu) meets avoidVol or the static scene
   kNoPath,            ///< GoTo: the motion planner found no path
 };
-/// "succeeded", "no aperture fits", "not capturable", "not in the goal region", "no IK",
+/// "succeeded", "no aperture fits", "not liftable", "not capturable", "not in the goal region", "no IK",
 /// "collides with avoidVol", "no path".
 std::string ToString(ActionStatus status);
 

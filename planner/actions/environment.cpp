@@ -19,12 +19,14 @@ regions::CaptureLibrary::Options MemoryOnly() {
 }  // namespace
 
 ActionEnvironment::ActionEnvironment(robot::Arm arm, mechanics::HandGeometry hand, double payload,
+                                     std::vector<robot::DisabledCollision> disabled_collisions,
                                      std::vector<regions::SupportSurface> supports, std::vector<StaticBody> statics,
                                      std::vector<ObjectState> objects, ActionOptions options,
                                      std::shared_ptr<regions::CaptureLibrary> captures)
     : arm_(std::move(arm)),
       hand_(std::move(hand)),
       payload_(payload),
+      disabled_collisions_(std::move(disabled_collisions)),
       supports_(std::move(supports)),
       statics_(std::move(statics)),
       objects_(std::move(objects)),

@@ -25,6 +25,7 @@
 #include "robot/collision_world.hpp"
 #include "robot/inverse_kinematics.hpp"
 #include "robot/motion_planner.hpp"
+#include "robot/srdf_loader.hpp"
 
 namespace pushgrasp::planner {
 
@@ -80,8 +81,9 @@ class ActionEnvironment {
   /// Capture regions come from `captures` (shared: the on-disk cache and the shipped traces,
   /// regions/capture_library.hpp); null: a library of its own in memory only. Throws
   /// std::invalid_argument for an empty support list, an object whose support index is out of
-  /// range, or duplicate object names.
+  /// range, or duplicate object names. `disabled_collisions`: the robot description's SRDF pairs.
   ActionEnvironment(robot::Arm arm, mechanics::HandGeometry hand, double payload,
+                    std::vector<robot::DisabledCollision> disabled_collisions,
                     std::vector<regions::SupportSurface> supports, std::vector<StaticBody> statics,
                     std::vector<ObjectState> objects, ActionOptions options = {},
                     std::shared_ptr<regions::CaptureLibrary> captures = nullptr);
@@ -89,6 +91,10 @@ class ActionEnvironment {
   const robot::Arm& arm() const { return arm_; }
   const mechanics::HandGeometry& hand() const { return hand_; }
   double payload() const { return payload_; }
+  /// The link pairs the self-collision checks skip besides adjacent ones (the robot description's
+  /// SRDF). Empty: every other pair is checked. The setter is for tests that compare both.
+  const std::vector<robot::DisabledCollision>& disabled_collisions() const { return disabled_collisions_; }
+  void SetDisabledCollisions(std::vector<robot::DisabledCollision> pairs) { disabled_collisions_ = std::move(pairs); }
   const std::vector<regions::SupportSurface>& supports() const { return supports_; }
   const std::vector<StaticBody>& statics() const { return statics_; }
   const std::vector<ObjectState>& objects() const { return objects_; }
@@ -118,6 +124,7 @@ class ActionEnvironment {
   robot::Arm arm_;
   mechanics::HandGeometry hand_;
   double payload_;
+  std::vector<robot::DisabledCollision> disabled_collisions_;
   std::vector<regions::SupportSurface> supports_;
   std::vector<StaticBody> statics_;
   std::vector<ObjectState> objects_;

@@ -78,7 +78,7 @@ GoToWorld::GoToWorld(const ActionEnvironment& env, const std::string& acting, re
                      const geometry::TriangleMesh& carried_in_tool)
     : env_(env),
       arm_(carried_in_tool.triangles.empty() ? env.arm() : CarryingArm(env, carried_in_tool)),
-      self_(env.arm().model()) {
+      self_(env.arm().model(), env.disabled_collisions()) {
   for (const StaticBody& body : env.statics()) world_.AddStatic(body.name, body.mesh);
   for (std::size_t i = 0; i < env.objects().size(); ++i) {
     const ObjectState& object = env.objects()[i];
@@ -221,7 +221,7 @@ void VerifyArmPath(const ActionEnvironment& env, const std::vector<Eigen::Vector
                    const regions::WorkspaceVolume& avoid, const geometry::TriangleMesh& carried_in_tool,
                    const VerifyOptions& options, const std::string& label, std::vector<std::string>& problems) {
   const robot::Arm arm = carried_in_tool.triangles.empty() ? env.arm() : CarryingArm(env, carried_in_tool);
-  const robot::SelfCollision self(env.arm().model());
+  const robot::SelfCollision self(env.arm().model(), env.disabled_collisions());
   robot::CollisionWorld world;
   for (const StaticBody& body : env.statics()) world.AddStatic(body.name, body.mesh);
   for (const regions::HeightBand& band : avoid.bands())

@@ -5,9 +5,8 @@
 ///
 /// What "free" means, as ActionWorld's semantics (action_world.hpp): at every checked
 /// configuration the arm's meshes are clear of the static scene and of avoidVol, and no two
-/// checked link pairs penetrate (robot::SelfCollision: adjacent links excepted; the pairs checked
-/// are the environment's model's, with no SRDF pair disabled: the environment does not hold the
-/// SRDF's pairs, so GoTo checks at least every pair the SRDF would). The other objects'
+/// checked link pairs penetrate (robot::SelfCollision: adjacent links and the robot description's
+/// SRDF pairs, ActionEnvironment::disabled_collisions, excepted). The other objects'
 /// Volume(i, U(i)) do not make a configuration invalid: the ones the path meets are reported in
 /// Action::penetrated, for the planner to move them. Motions are checked at
 /// robot::CheckResolution of the (carrying) arm's lever arms, so that no point of the arm, or of

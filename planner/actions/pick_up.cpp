@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include "planner/actions/action_world.hpp"
@@ -88,6 +89,15 @@ ActionResult SearchPickUp(const ActionEnvironment& env, const std::string& objec
   search.Validate();
   const ObjectState& object = env.Object(object_name);
   const ActionOptions& options = env.options();
+  // Liftable (object_properties.hpp): movable and within the arm's payload.
+  if (!object.movable || object.mass > env.payload()) {
+    ActionResult refused;
+    char reason[160];
+    std::snprintf(reason, sizeof reason, "'%s' (%.3g kg%s) is not liftable by an arm of payload %.3g kg",
+                  object.name.c_str(), object.mass, object.movable ? "" : ", movable: false", env.payload());
+    refused.Fail(ActionStatus::kNotLiftable, reason);
+    return refused;
+  }
   const ActionResult grasp = mode == GraspMode::kPush ? PushGrasp(env, object_name, StableGoal(env), avoid)
                                                       : DirectGrasp(env, object_name, StableGoal(env), avoid);
   ActionResult result;

@@ -51,7 +51,8 @@ struct PlacementSearch {
   void Validate() const;         ///< throws std::invalid_argument naming the field
 };
 
-/// PickUp(o, G, avoidVol). Failures are the grasp's (its status and reason, prefixed), kNotInGoal
+/// PickUp(o, G, avoidVol). Failures: kNotLiftable (heavier than the payload or not movable),
+/// the grasp's (its status and reason, prefixed), kNotInGoal
 /// (no candidate's in-hand region is certainly in G), kNoIk (no placement reachable),
 /// kCollidesWithAvoid or kNoPath (the last candidate's). Throws std::invalid_argument for an
 /// unknown object or bad search options.

@@ -31,8 +31,8 @@ ActionEnvironment MakeActionEnvironment(const Scene& scene, const LoadedRobot& r
     object.movable = scene_object.movable;
     objects.push_back(std::move(object));
   }
-  return ActionEnvironment(std::move(arm), robot.hand, robot.payload(), std::move(supports), std::move(statics),
-                           std::move(objects), std::move(options), std::move(captures));
+  return ActionEnvironment(std::move(arm), robot.hand, robot.payload(), robot.disabled_collisions, std::move(supports),
+                           std::move(statics), std::move(objects), std::move(options), std::move(captures));
 }
 
 GoalSpec StableGoal(const ActionEnvironment& env) { return GoalSpec{env.supports(), {}}; }

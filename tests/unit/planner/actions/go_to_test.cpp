@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <functional>
+#include <optional>
 #include <random>
 
 #include "planner/actions/hand_path.hpp"
@@ -144,6 +145,39 @@ TEST(GoToActionTest, TheCarriedObjectIsCheckedWhereTheArmAloneIsFree) {
   // The re-check agrees: the arm alone is clear of the box, with the can it is not.
   EXPECT_TRUE(VerifyGoTo(env, *empty.action, avoid).Ok());
   EXPECT_FALSE(VerifyGoTo(env, *empty.action, avoid, carried).Ok());
+}
+
+TEST(GoToActionTest, TheSrdfsDisabledPairsAreNotSelfCollisions) {
+  // A configuration clear of the static scene where exactly one link pair collides: invalid for
+  // GoTo and its re-check, until the robot description's SRDF disables that pair.
+  ActionEnvironment env = Environment(kTestData + "/scenes/shelf.yaml");
+  const robot::SelfCollision self(env.arm().model());
+  const robot::KinematicChain& chain = env.arm().chain();
+  std::mt19937_64 generator(3);
+  std::optional<Eigen::VectorXd> q_self;
+  std::optional<robot::SelfCollision::LinkPair> pair;
+  for (int attempt = 0; attempt < 200000 && !q_self; ++attempt) {
+    Eigen::VectorXd q(chain.Dof());
+    for (int i = 0; i < chain.Dof(); ++i)
+      q[i] = std::uniform_real_distribution<double>(chain.Lower()[i], chain.Upper()[i])(generator);
+    const std::vector<robot::SelfCollision::LinkPair> pairs = self.CollidingPairs(env.arm().LinkPoses(q));
+    if (pairs.size() != 1) continue;
+    const std::string hits = GoToWorld(env, "", {}).WhatHits(q);
+    if (hits.rfind("self-collision", 0) != 0 || hits.find(',') != std::string::npos) continue;
+    q_self = q;
+    pair = pairs.front();
+  }
+  ASSERT_TRUE(q_self) << "no configuration with exactly one self-colliding pair";
+  Action stay;
+  stay.kind = ActionKind::kGoTo;
+  stay.trajectory = Timed(env, {*q_self, *q_self});
+  EXPECT_FALSE(GoToWorld(env, "", {}).Valid(*q_self));
+  EXPECT_FALSE(VerifyGoTo(env, stay, {}).Ok());
+
+  env.SetDisabledCollisions({{self.LinkName(pair->first), self.LinkName(pair->second), "Never", 1}});
+  EXPECT_TRUE(GoToWorld(env, "", {}).Valid(*q_self)) << GoToWorld(env, "", {}).WhatHits(*q_self);
+  const Verification verification = VerifyGoTo(env, stay, {});
+  for (const std::string& problem : verification.problems) ADD_FAILURE() << problem;
 }
 
 TEST(GoToActionTest, HandInToolMatchesBothRolls) {

@@ -1,4 +1,5 @@
 #include "planner/actions/pick_up.hpp"
+#include "planner/actions/push_grasp.hpp"
 
 #include <gtest/gtest.h>
 
@@ -108,6 +109,20 @@ TEST(PickUpTest, DirectPickUpOfTheLowUncertaintyCanAlsoReachesTheSideTable) {
   EXPECT_EQ(result.action->push->distance, 0);
   const Verification verification = VerifyPickUp(env, *result.action, SideTableOnly(env), {});
   for (const std::string& problem : verification.problems) ADD_FAILURE() << problem;
+}
+
+TEST(PickUpTest, AnObjectHeavierThanThePayloadIsNotLifted) {
+  Scene scene = LoadScene(kTestData + "/scenes/actions/can_two_tables.yaml");
+  const LoadedRobot robot = LoadRobot(scene.robot->description);
+  scene.objects[0].mass = robot.payload() * 1.01;
+  const ActionEnvironment env = MakeActionEnvironment(scene, robot);
+  for (const ActionResult& result :
+       {PickUp(env, "can", SideTableOnly(env), {}), DirectPickUp(env, "can", SideTableOnly(env), {})}) {
+    EXPECT_EQ(result.status, ActionStatus::kNotLiftable) << result.reason;
+    EXPECT_NE(result.reason.find("payload"), std::string::npos) << result.reason;
+  }
+  // Pushing it is still allowed: the push-grasp does not lift.
+  EXPECT_TRUE(PushGrasp(env, "can", StableGoal(env), {}).Succeeded());
 }
 
 }  // namespace
