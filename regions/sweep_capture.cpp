@@ -1,9 +1,8 @@
 #include "regions/sweep_capture.hpp"
 
+#include <cmath>
 #include <map>
 #include <mutex>
-
-#include <cmath>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -61,6 +60,9 @@ struct SweepCapture::Impl {
   }
   mutable std::mutex band_mutex;
   mutable std::map<double, OuterRegion<frames::Sweep>> bands;
+  /// Boxes: TouchedFootprintOuter of the band, by tolerance.
+  mutable std::mutex footprint_mutex;
+  mutable std::map<double, PolygonSet> footprints;
 
   CaptureRegion<frames::Sweep> RegionOn(double distance, const ThetaInterval& theta) const {
     PUSHGRASP_REQUIRE(std::isfinite(distance) && distance >= 0, "the sweep distance must be finite and >= 0");
@@ -116,46 +118,97 @@ CaptureRegion<frames::Sweep> SweepCapture::RegionOver(double distance, const The
 
 long long SweepCapture::Simulations() const { return impl_->box ? impl_->box->Simulations() : 0; }
 
+namespace {
+
+/// The bounding box of a region's positions: the slices' boxes merged (the box of the
+/// projection, without uniting the slices).
+geometry::Box2d PositionBounds(const OuterRegion<frames::Sweep>& region) {
+  geometry::Box2d box;
+  for (const Slice& slice : region.slices()) box.Extend(slice.xy.Bounds());
+  return box;
+}
+
+void RequireTolerance(double tolerance) {
+  PUSHGRASP_REQUIRE(std::isfinite(tolerance) && tolerance > 0, "tolerance must be finite and > 0");
+}
+
+}  // namespace
+
 std::vector<PosesAfterTravel<frames::Sweep>> SweepCapture::UncertaintyDuring(
     const OuterRegion<frames::Sweep>& uncertainty_in_sweep, double distance, int steps, double tolerance) const {
   PUSHGRASP_REQUIRE(std::isfinite(distance) && distance >= 0, "the sweep distance must be finite and >= 0");
   PUSHGRASP_REQUIRE(steps >= 1, "steps must be >= 1");
-  PUSHGRASP_REQUIRE(std::isfinite(tolerance) && tolerance > 0, "tolerance must be finite and > 0");
+  RequireTolerance(tolerance);
+  const OuterRegion<frames::Sweep> band = TouchedBandOuter(uncertainty_in_sweep, tolerance);
+  std::vector<PosesAfterTravel<frames::Sweep>> along;
+  for (int k = 0; k <= steps; ++k) {
+    const double travel = k == steps ? distance : distance * k / steps;
+    SweepPosesAfterTravel parts = UncertaintyPartsAfter(uncertainty_in_sweep, travel, tolerance);
+    along.push_back({travel, parts.touched ? parts.untouched.Union(band) : std::move(parts.untouched)});
+  }
+  return along;
+}
+
+SweepPosesAfterTravel SweepCapture::UncertaintyPartsAfter(const OuterRegion<frames::Sweep>& uncertainty_in_sweep,
+                                                          double travel, double tolerance) const {
+  PUSHGRASP_REQUIRE(std::isfinite(travel) && travel >= 0, "the sweep travel must be finite and >= 0");
+  RequireTolerance(tolerance);
   const ObjectShape& shape = impl_->shape;
-  const geometry::Box2d extent = uncertainty_in_sweep.Projection().Bounds();
   // Untouched poses certainly do not overlap the surface: a footprint's inscribed disk may not
   // reach into it.
   const double inradius = std::min(shape.size_x(), shape.size_y()) / 2;
   const InnerRegion<frames::Sweep> penetrating(SlicedRegion::FullCircle(impl_->profile.DilatedInner(inradius)));
-  // Where touched objects travel, and from which travel on they can be there.
-  OuterRegion<frames::Sweep> band;
-  const double reach = impl_->box ? shape.BoundingRadius() : shape.radius();
-  if (!impl_->box) {
-    const double r = shape.radius();
-    band = OuterRegion<frames::Sweep>(SlicedRegion::FullCircle(
-        PolygonSet::Rectangle({extent.min.x(), r - tolerance}, {extent.max.x(), r + tolerance})));
-  } else {
-    band = impl_->BoxBand(tolerance);
-  }
   // Nor do poses the surface has passed over: an untouched pose p at travel s was at p + (0, s - s')
   // at travel s', so it would have penetrated the surface if p lies in `penetrating` moved by
   // (0, -t) for some t in [0, s]. The inner polygon is convex (one capsule), so its sweep is the
   // hull of its two ends (exact, still inner); a non-convex one is not swept (sound, looser).
   const PolygonSet certain = penetrating.IsEmpty() ? PolygonSet() : penetrating.Untyped().slices().front().xy;
-  const auto passed_over = [&](double travel) {
-    if (travel <= 0 || certain.IsEmpty() || !certain.IsConvexPolygon()) return penetrating;
-    return InnerRegion<frames::Sweep>(
-        SlicedRegion::FullCircle(certain.Union(certain.Translated(Vec2(0, -travel))).ConvexHull()));
+  const InnerRegion<frames::Sweep> passed_over =
+      travel <= 0 || certain.IsEmpty() || !certain.IsConvexPolygon()
+          ? penetrating
+          : InnerRegion<frames::Sweep>(
+                SlicedRegion::FullCircle(certain.Union(certain.Translated(Vec2(0, -travel))).ConvexHull()));
+  SweepPosesAfterTravel parts;
+  parts.travel = travel;
+  parts.untouched = uncertainty_in_sweep.Translated(Vec2(0, -travel)).Difference(passed_over);
+  // Touched objects are in the band from the travel at which U's near edge can reach the surface.
+  const geometry::Box2d extent = PositionBounds(uncertainty_in_sweep);
+  const double reach = impl_->box ? shape.BoundingRadius() : shape.radius();
+  parts.touched = !extent.IsEmpty() && extent.min.y() - travel <= reach + tolerance;
+  return parts;
+}
+
+OuterRegion<frames::Sweep> SweepCapture::TouchedBandOuter(const OuterRegion<frames::Sweep>& uncertainty_in_sweep,
+                                                          double tolerance) const {
+  RequireTolerance(tolerance);
+  if (impl_->box) return impl_->BoxBand(tolerance);
+  const geometry::Box2d extent = PositionBounds(uncertainty_in_sweep);
+  if (extent.IsEmpty()) return {};
+  const double r = impl_->shape.radius();
+  return OuterRegion<frames::Sweep>(SlicedRegion::FullCircle(
+      PolygonSet::Rectangle({extent.min.x(), r - tolerance}, {extent.max.x(), r + tolerance})));
+}
+
+PolygonSet SweepCapture::TouchedFootprintOuter(const OuterRegion<frames::Sweep>& uncertainty_in_sweep,
+                                               double tolerance) const {
+  RequireTolerance(tolerance);
+  const auto footprints = [&](const OuterRegion<frames::Sweep>& band) {
+    return band.IsEmpty() ? PolygonSet()
+                          : band.Projection().DilatedByDisk(impl_->shape.BoundingRadius(), geometry::Bound::kOuter);
   };
-  std::vector<PosesAfterTravel<frames::Sweep>> along;
-  for (int k = 0; k <= steps; ++k) {
-    const double travel = k == steps ? distance : distance * k / steps;
-    OuterRegion<frames::Sweep> region =
-        uncertainty_in_sweep.Translated(Vec2(0, -travel)).Difference(passed_over(travel));
-    if (!extent.IsEmpty() && extent.min.y() - travel <= reach + tolerance) region = region.Union(band);
-    along.push_back({travel, std::move(region)});
+  if (!impl_->box) return footprints(TouchedBandOuter(uncertainty_in_sweep, tolerance));
+  const std::lock_guard<std::mutex> lock(impl_->footprint_mutex);
+  auto found = impl_->footprints.find(tolerance);
+  if (found != impl_->footprints.end()) return found->second;
+  PolygonSet area = footprints(impl_->BoxBand(tolerance));
+  // The union of the slices' dilations keeps thousands of vertices, many on the hull's edges;
+  // when it is convex its hull is the same set (checked exactly) with half of them, and later
+  // containment tests take the convex fast path.
+  if (!area.IsEmpty()) {
+    PolygonSet hull = area.ConvexHull();
+    if (hull == area) area = std::move(hull);
   }
-  return along;
+  return impl_->footprints.emplace(tolerance, std::move(area)).first->second;
 }
 
 }  // namespace pushgrasp::regions

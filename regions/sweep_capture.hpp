@@ -35,6 +35,14 @@ using mechanics::HandGeometry;
 using mechanics::ObjectShape;
 using mechanics::PushParameterRanges;
 
+/// nu at one travel of a sweep in its two parts (SweepCapture::UncertaintyPartsAfter): the
+/// region is `untouched`, united with SweepCapture::TouchedBandOuter when `touched`.
+struct SweepPosesAfterTravel {
+  double travel = 0;
+  OuterRegion<frames::Sweep> untouched;
+  bool touched = false;
+};
+
 /// Sweep capture regions of one object by the hand, in the sweep frame, for any sweep distance.
 /// The sweep profile does not depend on the aperture; it only has to be one the hand can take.
 /// Box traces are cached as in PushGraspCapture (safe to share between threads).
@@ -60,14 +68,32 @@ class SweepCapture {
 
   /// Outer bounds of the object's poses during a sweep of distance d, for an object whose
   /// uncertainty region U (outer bound, sweep frame) lies in the sweep capture region: after
-  /// travel s, U moved by -s (not yet touched) less the poses that certainly penetrate the
-  /// surface now or did at an earlier travel (the surface passed over them), united with the band where touched objects travel, `tolerance` thick. Cylinders
-  /// ride at y = R with their x unchanged (a band over U's x extent, full circle); boxes may
-  /// turn and drift while they settle, so their band is every pose touching the surface, at
-  /// every orientation (BoxCapture::ContactBandOuter). steps + 1 samples s = k d / steps.
+  /// travel s, the untouched part of UncertaintyPartsAfter united with TouchedBandOuter where
+  /// touched objects may be by then. steps + 1 samples s = k d / steps.
   std::vector<PosesAfterTravel<frames::Sweep>> UncertaintyDuring(const OuterRegion<frames::Sweep>& uncertainty_in_sweep,
                                                                  double distance, int steps,
                                                                  double tolerance = 1e-4) const;
+  /// The two parts UncertaintyDuring unites at travel s >= 0 (outer bounds, same U): U moved by
+  /// -s (not yet touched) less the poses that certainly penetrate the surface now or did at an
+  /// earlier travel (the surface passed over them), and whether touched poses can be there yet
+  /// (U's near edge within reach of the surface). Lets callers bound the touched part's volume
+  /// once (TouchedFootprintOuter) instead of once per travel.
+  SweepPosesAfterTravel UncertaintyPartsAfter(const OuterRegion<frames::Sweep>& uncertainty_in_sweep, double travel,
+                                              double tolerance = 1e-4) const;
+  /// The band where touched objects travel, in the moving sweep frame, `tolerance` thick (outer;
+  /// the same at every travel). Cylinders ride at y = R with their x unchanged (a band over U's x
+  /// extent, full circle); boxes may turn and drift while they settle, so their band is every
+  /// pose touching the surface, at every orientation (BoxCapture::ContactBandOuter; built once
+  /// per tolerance, independent of U).
+  OuterRegion<frames::Sweep> TouchedBandOuter(const OuterRegion<frames::Sweep>& uncertainty_in_sweep,
+                                              double tolerance = 1e-4) const;
+  /// Outer bound on the area the footprint covers at every pose of TouchedBandOuter (sweep
+  /// frame): the band's projection dilated by the footprint's bounding disk (circumscribed
+  /// polygon; a superset under any rigid motion too, so it may be moved with the sweep frame).
+  /// Boxes: computed once per tolerance and kept (thread-safe); a box's band has a slice per
+  /// orientation, and uniting them is the costly part of Volume(o, nu) during a sweep.
+  PolygonSet TouchedFootprintOuter(const OuterRegion<frames::Sweep>& uncertainty_in_sweep,
+                                   double tolerance = 1e-4) const;
 
   /// Simulations run so far for box traces (0 for cylinders).
   long long Simulations() const;

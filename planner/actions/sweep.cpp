@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 
 #include "planner/actions/action_world.hpp"
 #include "planner/actions/hand_path.hpp"
@@ -36,6 +37,61 @@ std::vector<regions::PosesAfterTravel<frames::World>> SweepUncertainty(
   return nu;
 }
 
+namespace {
+
+/// The smallest k in [1, n] with captured(k), or 0 if there is none, by bisection: sweep capture
+/// regions nest in d (a longer sweep captures a superset), so captured(k) is monotone in k.
+int SmallestCapturing(int n, const std::function<bool(int)>& captured) {
+  if (n < 1 || !captured(n)) return 0;
+  int missed = 0, hit = n;  // captured(missed) is false (k = 0: no sweep), captured(hit) true
+  while (hit - missed > 1) {
+    const int mid = missed + (hit - missed) / 2;
+    (captured(mid) ? hit : missed) = mid;
+  }
+  return hit;
+}
+
+/// What G's test needs, for an object on the support at `support_z`: the NGR over the object's
+/// height and G's supports at that height.
+struct GoalAreas {
+  PolygonSet ngr;
+  std::vector<PolygonSet> supports;
+};
+
+GoalAreas GoalAreasOf(const ObjectState& object, double support_z, const GoalSpec& goal) {
+  GoalAreas areas{goal.ngr.AreaOverlapping(support_z, support_z + object.shape.height()), {}};
+  for (const regions::SupportSurface& support : goal.supports)
+    if (support.z == support_z) areas.supports.push_back(support.area);
+  return areas;
+}
+
+/// CertainlyInGoal's test (environment.hpp) of footprints given in frame F (X_WF): on a support of
+/// G and clear of the NGR, with G's areas moved into F instead of the footprints into the world. A rigid map is an exact bijection, so the decision is the
+/// same; G's areas have a few vertices, a box's touched footprints thousands.
+bool FootprintsInGoalIn(const PolygonSet& footprints_in_f, const geometry::RigidTransform2& X_WF,
+                        const GoalAreas& goal) {
+  if (footprints_in_f.IsEmpty()) return true;
+  const geometry::RigidTransform2 X_FW = X_WF.Inverse();
+  if (!goal.ngr.IsEmpty() && goal.ngr.Transformed(X_FW).Intersects(footprints_in_f)) return false;
+  for (const PolygonSet& support : goal.supports)
+    if (support.Transformed(X_FW).Contains(footprints_in_f)) return true;
+  return false;
+}
+
+/// nu[last] of a sweep of distance d from X_WS inside G, for a U inside its capture region:
+/// each of its parts (SweepCapture::UncertaintyPartsAfter) is. The touched band's footprints
+/// (`touched`, sweep frame, computed once) bound the touched part in the moving sweep frame.
+bool EndsInGoal(const regions::SweepCapture& capture, const ObjectState& object,
+                const regions::OuterRegion<frames::Sweep>& u_in_sweep, const PolygonSet& touched, const SweepPose& X_WS,
+                double distance, double support_z, const GoalSpec& goal, const GoalAreas& areas) {
+  const SweepPose X_WSd = X_WS * geometry::Pose2<frames::Sweep, frames::Sweep>{0, distance, 0};
+  const regions::SweepPosesAfterTravel parts = capture.UncertaintyPartsAfter(u_in_sweep, distance);
+  if (parts.touched && !FootprintsInGoalIn(touched, X_WSd.ToExact(), areas)) return false;
+  return CertainlyInGoal(object, parts.untouched.ChangedFrame(X_WSd), support_z, goal);
+}
+
+}  // namespace
+
 ActionResult Sweep(const ActionEnvironment& env, const std::string& object_name, const GoalSpec& goal,
                    const regions::WorkspaceVolume& avoid) {
   const ObjectState& object = env.Object(object_name);
@@ -58,6 +114,7 @@ ActionResult Sweep(const ActionEnvironment& env, const std::string& object_name,
   if (object.shape.kind() == mechanics::ObjectShape::Kind::kBox)
     longest = std::min(longest, regions::BoxCaptureOptions{}.max_travel_after_contact);
   const double support_z = env.supports().at(object.support).z;
+  const GoalAreas goal_areas = GoalAreasOf(object, support_z, goal);
   const std::vector<internal::Direction> directions = internal::OrderedDirections(
       env, object, options.directions, (hand.palm_width + hand.finger_length + hand.wrist_length) / 2,
       options.back_off_margin + options.approach_distance + hand.palm_width, 0.1);
@@ -90,18 +147,19 @@ ActionResult Sweep(const ActionEnvironment& env, const std::string& object_name,
         thetas.lo = std::min(thetas.lo, slice.theta.lo);
         thetas.hi = std::max(thetas.hi, slice.theta.hi);
       }
-      // The shortest d that captures U and ends inside G.
-      double distance = 0;
-      bool captured = false;
+      // The shortest d that captures U and ends inside G: the shortest capturing d by bisection
+      // (the regions nest in d), then longer ones until nu[last] is inside G.
       const int distances = static_cast<int>(std::floor(longest / options.sweep_step + 1e-9));
-      for (int k = 1; k <= distances; ++k) {
-        const double d = std::min(longest, k * options.sweep_step);
-        const regions::CaptureRegion<frames::Sweep> region = capture.RegionOver(d, thetas);
-        if (!regions::CertainlyInside(u_in_sweep, region.region)) continue;
-        captured = true;
-        const auto last = SweepUncertainty(capture, object.uncertainty, X_WS, d, 1).back();
-        if (CertainlyInGoal(object, last.region, support_z, goal)) {
-          distance = d;
+      const auto distance_at = [&](int k) { return std::min(longest, k * options.sweep_step); };
+      const int first = SmallestCapturing(distances, [&](int k) {
+        return regions::CertainlyInside(u_in_sweep, capture.RegionOver(distance_at(k), thetas).region);
+      });
+      const bool captured = first > 0;
+      const geometry::PolygonSet touched = captured ? capture.TouchedFootprintOuter(u_in_sweep) : geometry::PolygonSet();
+      double distance = 0;
+      for (int k = first; captured && k <= distances; ++k) {
+        if (EndsInGoal(capture, object, u_in_sweep, touched, X_WS, distance_at(k), support_z, goal, goal_areas)) {
+          distance = distance_at(k);
           break;
         }
       }
@@ -140,10 +198,23 @@ ActionResult Sweep(const ActionEnvironment& env, const std::string& object_name,
       std::vector<regions::PosesAfterTravel<frames::World>> nu;
       if (contacts.Free()) {
         const int steps = std::max(1, static_cast<int>(std::ceil(distance / options.nu_step)));
-        nu = SweepUncertainty(capture, object.uncertainty, X_WS, distance, steps);
-        for (const auto& sample : nu) {
-          contacts.Merge(world.VolumeMeets(ObjectVolumeOuter(object, sample.region, support_z)), env.objects());
-          if (contacts.avoid_hit) break;
+        const regions::OuterRegion<frames::Sweep> band = capture.TouchedBandOuter(u_in_sweep);
+        // Volume(o, nu[k]) in its two parts: the untouched poses' and the touched band's footprints
+        // moved with the sweep frame (nu[k] is the union of the parts moved so).
+        for (int k = 0; k <= steps; ++k) {
+          const double travel = k == steps ? distance : distance * k / steps;
+          const SweepPose X_WSs = X_WS * geometry::Pose2<frames::Sweep, frames::Sweep>{0, travel, 0};
+          const regions::SweepPosesAfterTravel parts = capture.UncertaintyPartsAfter(u_in_sweep, travel);
+          const regions::OuterRegion<frames::World> untouched = parts.untouched.ChangedFrame(X_WSs);
+          if (!contacts.avoid_hit)
+            contacts.Merge(world.VolumeMeets(ObjectVolumeOuter(object, untouched, support_z)), env.objects());
+          if (parts.touched && !contacts.avoid_hit) {
+            contacts.Merge(world.VolumeMeets(regions::WorkspaceVolume::Prism(touched.Transformed(X_WSs.ToExact()),
+                                                                             support_z,
+                                                                             support_z + object.shape.height())),
+                           env.objects());
+          }
+          nu.push_back({travel, parts.touched ? parts.untouched.Union(band).ChangedFrame(X_WSs) : untouched});
         }
       }
       result.times.collision_ms += MsSince(start);

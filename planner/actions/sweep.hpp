@@ -12,8 +12,11 @@
 ///  3. the sweep frame backed off along -v until the surface clears Volume(o, U);
 ///  4. U expressed exactly in the sweep frame; distances d = sweep_step, 2 sweep_step, ... up to
 ///     the longest sweep (max_push_distance, and for boxes the tracing's
-///     max_travel_after_contact): U inside the sweep capture region for d, and nu[last]
-///     (SweepCapture::UncertaintyDuring) inside G;
+///     max_travel_after_contact): the shortest d with U inside the sweep capture region (by
+///     bisection: the regions nest in d), then from it upwards the first d whose nu[last]
+///     (SweepCapture::UncertaintyDuring) is inside G. nu's touched part is the same band in the
+///     moving sweep frame at every travel, so its footprints (SweepCapture::TouchedFootprintOuter,
+///     kept for boxes) are moved, not rebuilt, for each goal test and each sample of nu;
 ///  5. the arm (approach, sweep, lift) clear of the static scene, the hand's profile swept over
 ///     the approach and the sweep, and Volume(o, nu) against avoidVol.
 

@@ -48,8 +48,11 @@ TEST(SweepTest, AnUngraspableBinIsSweptOutOfTheNegativeGoalRegion) {
   ExpectSweptOutOfTheStrip(kTestData + "/scenes/actions/sweep_bin.yaml", "bin", 0.05);
 }
 
-// Too slow today (minutes: the box's sweep band has a slice per orientation, and every goal test
-// unites, moves and dilates all of them); the next step of the action library.
+// Disabled: the search now ends (about 4 min in Release; it did not finish in 16 min before the
+// touched band's footprints were kept), but finds no sweep: the band's footprints, bounded by its
+// projection dilated by the bounding disk (0.125 m), span about 0.8 m along the sweeping surface
+// and 0.375 m across it (0.32 m^2), so they never leave the strip while on the 0.8 m deep table.
+// A tighter footprint of the band (per slice, as VerifyAction's VolumeOuter) is the next step.
 TEST(SweepTest, DISABLED_AnUngraspableBoxIsSweptOutOfTheNegativeGoalRegion) {
   const ActionEnvironment env = Environment(kTestData + "/scenes/actions/sweep_box.yaml");
   GoalSpec goal = StableGoal(env);
