@@ -11,6 +11,6 @@
 
 namespace pushgrasp::regions {
 
-inline constexpr int kCaptureModelVersion = 1;
+inline constexpr int kCaptureModelVersion = 2;
 
 }  // namespace pushgrasp::regions

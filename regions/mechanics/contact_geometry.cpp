@@ -23,6 +23,10 @@ Body MakeBody(const RoundedPolygon& footprint, const Vec2& cof) {
   }
   body.bounding_radius += body.radius;
   if (body.n >= 3) {
+    for (int i = 0; i < body.n; ++i) {
+      const Vector2d edge = body.vertices[static_cast<std::size_t>((i + 1) % body.n)] - body.vertices[static_cast<std::size_t>(i)];
+      body.outward[static_cast<std::size_t>(i)] = Vector2d(edge.y(), -edge.x()).normalized();
+    }
     double min_width = kInfinity;
     for (int i = 0; i < body.n; ++i) {
       const Vector2d& p0 = body.vertices[static_cast<std::size_t>(i)];
@@ -70,8 +74,7 @@ Placed Place(const Body& body, const Vector2d& origin, double cos_t, double sin_
   if (body.n >= 3) {
     for (int i = 0; i < body.n; ++i) {
       const auto k = static_cast<std::size_t>(i);
-      const Vector2d edge = placed.v[static_cast<std::size_t>((i + 1) % body.n)] - placed.v[k];
-      placed.outward[k] = Vector2d(edge.y(), -edge.x()).normalized();
+      placed.outward[k] = placed.VectorToPusher(body.outward[k]);
     }
   }
   return placed;

@@ -38,6 +38,9 @@ inline Vector2d Perp(const Vector2d& v) { return {-v.y(), v.x()}; }
 /// The object's footprint as the contact queries use it.
 struct Body {
   std::array<Vector2d, kMaxSimulatedVertices> vertices;  ///< object frame
+  /// Unit outward normal of edge vertices[i] -> vertices[i + 1] (object frame; polygons only),
+  /// so that a placement rotates the normals instead of normalising its edges again.
+  std::array<Vector2d, kMaxSimulatedVertices> outward;
   int n = 0;
   double radius = 0;
   Vector2d cof;
@@ -70,7 +73,7 @@ struct Placed {
   Vector2d origin;
   Vector2d centre;  ///< mean of the vertices
   std::array<Vector2d, kMaxSimulatedVertices> v;
-  std::array<Vector2d, kMaxSimulatedVertices> outward;  ///< of edge v[i] -> v[i + 1]
+  std::array<Vector2d, kMaxSimulatedVertices> outward;  ///< of edge v[i] -> v[i + 1]: Body::outward turned
 
   Vector2d VectorToPusher(const Vector2d& w) const { return {cos_t * w.x() - sin_t * w.y(), sin_t * w.x() + cos_t * w.y()}; }
   Vector2d VectorToObject(const Vector2d& w) const { return {cos_t * w.x() + sin_t * w.y(), -sin_t * w.x() + cos_t * w.y()}; }

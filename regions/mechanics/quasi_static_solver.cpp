@@ -3,8 +3,10 @@
 #include <Eigen/LU>
 #include <Eigen/QR>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -25,6 +27,9 @@ using Eigen::Vector3d;
 constexpr int kMaxUnknowns = 2 * kMaxSimulatedContacts;
 /// Relative tolerance of the mode solver's equalities and inequalities (pusher speed 1).
 constexpr double kSolveTolerance = 1e-9;
+/// A 2 x 2 system with |det| at least this times its largest entry squared is solved in closed
+/// form (Cramer's rule); the decomposition handles the others and decides their rank.
+constexpr double kWellConditioned = 1e-6;
 
 /// Every mode assignment of k contacts, all sticking first, then by the number of non-sticking
 /// contacts and the number of separating ones.
@@ -55,6 +60,14 @@ using SquareMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen
 using SmallVector = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxUnknowns, 1>;
 
 bool NonNegative(double x, double scale) { return x >= -kSolveTolerance * std::max(1.0, scale); }
+
+/// Whether the 2 x 2 matrix a is so far from singular (|det| >= kWellConditioned times its
+/// largest entry squared) that the decomposition's rank test (threshold 1e-10) certainly finds
+/// rank 2.
+bool WellConditioned2x2(const SquareMatrix& a) {
+  const double scale = a.cwiseAbs().maxCoeff();
+  return std::abs(a(0, 0) * a(1, 1) - a(0, 1) * a(1, 0)) >= kWellConditioned * scale * scale;
+}
 
 /// Whether w is a non-negative combination of the columns of g, by Caratheodory: then it is one
 /// of at most three linearly independent columns.
@@ -98,6 +111,43 @@ bool ConeContains(const Generators& g, const Vector3d& w) {
   return false;
 }
 
+/// SolveMode for one touching contact (most calls), in fixed-size arithmetic: the same system,
+/// the same solution and the same tests. Sticking: both cone edges against both kinematic rows;
+/// sliding: the edge that opposes the slip against the normal row. std::nullopt where the system
+/// is singular or nearly so (or the contact separates), for SolveMode's decomposition to decide.
+std::optional<bool> SolveSingleContactMode(const SolverContact& c, std::uint32_t mode, double mu, double inv_c2,
+                                           Twist* twist) {
+  if (mode == kSeparate) return std::nullopt;
+  const Vector3d inv_m(1, 1, inv_c2);
+  std::array<double, 2> alpha{0, 0};
+  Twist v;
+  if (mode == kStick) {
+    const Vector3d h0 = inv_m.cwiseProduct(c.jn + mu * c.jt), h1 = inv_m.cwiseProduct(c.jn - mu * c.jt);
+    const double a00 = c.jn.dot(h0), a01 = c.jn.dot(h1), a10 = c.jt.dot(h0), a11 = c.jt.dot(h1);
+    const double scale = std::max({std::abs(a00), std::abs(a01), std::abs(a10), std::abs(a11)});
+    const double det = a00 * a11 - a01 * a10;
+    if (!(std::abs(det) >= kWellConditioned * scale * scale)) return std::nullopt;
+    alpha = {(c.vn * a11 - a01 * c.vt) / det, (a00 * c.vt - c.vn * a10) / det};
+    const double residual = std::max(std::abs(a00 * alpha[0] + a01 * alpha[1] - c.vn),
+                                     std::abs(a10 * alpha[0] + a11 * alpha[1] - c.vt));
+    if (!(residual <= kSolveTolerance * std::max({1.0, std::abs(c.vn), std::abs(c.vt)}))) return false;
+    v = h0 * alpha[0] + h1 * alpha[1];
+  } else {
+    const Vector3d h0 = inv_m.cwiseProduct(mode == kSlidePlus ? Vector3d(c.jn + mu * c.jt) : Vector3d(c.jn - mu * c.jt));
+    const double a00 = c.jn.dot(h0);
+    if (a00 == 0) return std::nullopt;
+    alpha[0] = c.vn / a00;
+    if (!(std::abs(a00 * alpha[0] - c.vn) <= kSolveTolerance * std::max(1.0, std::abs(c.vn)))) return false;
+    v = h0 * alpha[0];
+    const double u_t = c.jt.dot(v) - c.vt;  // sliding along -t under friction along +t
+    if (mode == kSlidePlus ? !(u_t <= kSolveTolerance) : !(u_t >= -kSolveTolerance)) return false;
+  }
+  const double scale = std::max(std::abs(alpha[0]), std::abs(alpha[1]));
+  if (!NonNegative(alpha[0], scale) || !NonNegative(alpha[1], scale)) return false;
+  *twist = v;
+  return true;
+}
+
 /// Solves one mode assignment. The forces are parameterised by the friction-cone edges
 /// g = J_n +- mu J_t with coefficients alpha >= 0 (sticking: both edges; sliding: the edge that
 /// opposes the slip; separating: none), so V = M^-1 G alpha and the kinematic rows (u_n = 0 for
@@ -106,6 +156,11 @@ bool ConeContains(const Generators& g, const Vector3d& w) {
 bool SolveMode(std::span<const SolverContact> contacts, std::uint32_t assignment, double mu, double inv_c2,
                Twist* twist) {
   const int k = static_cast<int>(contacts.size());
+  if (k == 1) {
+    if (const std::optional<bool> solved = SolveSingleContactMode(contacts[0], ModeAt(assignment, 0), mu, inv_c2, twist)) {
+      return *solved;
+    }
+  }
   int m = 0;
   for (int i = 0; i < k; ++i) {
     const std::uint32_t mode = ModeAt(assignment, i);
@@ -152,6 +207,13 @@ bool SolveMode(std::span<const SolverContact> contacts, std::uint32_t assignment
   if (m == 1 && a(0, 0) != 0) {
     // One unknown (most steps: a sliding contact): what the decomposition computes for it.
     alpha = SmallVector::Constant(1, b(0) / a(0, 0));
+    full_rank = true;
+  } else if (m == 2 && WellConditioned2x2(a)) {
+    // Two unknowns far from singular (two sliding contacts): Cramer's rule, the unique solution
+    // the decomposition would give up to rounding.
+    const double det = a(0, 0) * a(1, 1) - a(0, 1) * a(1, 0);
+    alpha.resize(2);
+    alpha << (b(0) * a(1, 1) - a(0, 1) * b(1)) / det, (a(0, 0) * b(1) - b(0) * a(1, 0)) / det;
     full_rank = true;
   } else {
     Eigen::CompleteOrthogonalDecomposition<SquareMatrix> cod;

@@ -32,6 +32,9 @@ struct QuasiStaticSolution {
 /// when none is consistent (jammed). Throws std::invalid_argument for more than
 /// kMaxSimulatedContacts contacts. Modes follow PointPushResponse: kSlidingPlus is the edge
 /// f = n + mu t (the object slides along -t relative to the pusher).
+/// Each assignment is a small linear system in the friction-cone coefficients: one or two
+/// unknowns far from singular (a single contact, most simulator steps) in closed form, the
+/// others by a complete orthogonal decomposition that also decides their rank.
 std::optional<QuasiStaticSolution> SolveQuasiStaticTwist(std::span<const PointContact> contacts,
                                                          const Eigen::Vector2d& v_p, double mu,
                                                          const LimitSurface& ls);
