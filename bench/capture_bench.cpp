@@ -11,6 +11,10 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -58,6 +62,8 @@ using pushgrasp::mechanics::SimulatedPose;
 using pushgrasp::mechanics::SimulatePush;
 using pushgrasp::mechanics::SimulationOptions;
 using pushgrasp::regions::BoxCaptureOptions;
+using pushgrasp::regions::CaptureTrace;
+using pushgrasp::regions::CaptureTraceStore;
 using pushgrasp::regions::CaptureOptions;
 using pushgrasp::regions::Slice;
 using pushgrasp::regions::SweepCapture;
@@ -430,12 +436,34 @@ double CpuSeconds() {
          static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec) * 1e-6;
 }
 
+/// The traces of one capture object, as they are made: a store that holds nothing to start with
+/// (the objects stay cold) and keeps every trace it is given, by representative slice.
+class RecordingStore : public CaptureTraceStore {
+ public:
+  using Traces = std::map<long long, std::pair<std::vector<double>, std::vector<double>>>;  // x, T by slice
+
+  std::optional<CaptureTrace> Load(const ThetaInterval&) const override { return std::nullopt; }
+  void Save(const CaptureTrace& trace) const override {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    traces_[std::llround(trace.theta.lo * 1e9)] = {trace.x, trace.top};
+  }
+  Traces traces() const {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    return traces_;
+  }
+
+ private:
+  mutable std::mutex mutex_;
+  mutable Traces traces_;
+};
+
 /// One way of computing the cold box's regions, timed.
 struct ColdRun {
   std::string method;
   double wall_s = 0, cpu_s = 0;
   long long simulations = 0;     // BoxCapture's count: an upper bound (a failing line stops early)
   std::vector<double> areas;     // per (region, slice), in the order of ColdBox's loops
+  std::vector<RecordingStore::Traces> traces;  // per region: every trace it made
   std::size_t regions = 0;
 };
 
@@ -465,11 +493,16 @@ ColdRun RunColdBox(const HandGeometry& hand, const RunConfig& config, bool paral
   const double cpu_start = CpuSeconds();
   const Clock::time_point start = Clock::now();
   std::vector<PushGraspCapture> grasps;
+  std::vector<std::shared_ptr<RecordingStore>> stores;
   for (const double a : apertures) {
     // An aperture the box cannot pass (0.08 m for the 6 cm side and 1.2 cm fingers) has no region.
-    if (std::min(box.size_x(), box.size_y()) < a - 2 * hand.finger_radius) grasps.emplace_back(box, hand, a, ranges, options);
+    if (std::min(box.size_x(), box.size_y()) < a - 2 * hand.finger_radius) {
+      stores.push_back(std::make_shared<RecordingStore>());
+      grasps.emplace_back(box, hand, a, ranges, options, stores.back());
+    }
   }
-  const SweepCapture sweep(box, hand, apertures.front(), ranges, options);
+  stores.push_back(std::make_shared<RecordingStore>());
+  const SweepCapture sweep(box, hand, apertures.front(), ranges, options, stores.back());
   const std::size_t regions = grasps.size() + 1, n = slices.size();
   run.areas.assign(regions * n, 0);
   run.regions = regions;
@@ -494,6 +527,7 @@ ColdRun RunColdBox(const HandGeometry& hand, const RunConfig& config, bool paral
   run.cpu_s = CpuSeconds() - cpu_start;
   for (const PushGraspCapture& g : grasps) run.simulations += g.Simulations();
   run.simulations += sweep.Simulations();
+  for (const auto& store : stores) run.traces.push_back(store->traces());
   std::fprintf(stderr, "capture_bench: cold box (%zu apertures + sweep, %zu slices), %s: %.1f s wall, %.1f s CPU\n",
                grasps.size(), n, run.method.c_str(), run.wall_s, run.cpu_s);
   return run;
@@ -504,9 +538,41 @@ struct ColdReport {
   int slices = 0;
   std::vector<ColdRun> runs;  // serial, then parallel
   std::size_t regions = 0;    // push-grasp apertures the box passes, plus the sweep
-  bool same_regions = false;
+  bool same_traces = false;   // every trace bit for bit
+  bool same_regions = false;  // the traces, and the areas to kAreaAgreement
+  double max_area_difference = 0;  // relative, over the (region, slice) pairs
   bool full = false;  // the goal set: every aperture of the hand and every slice
 };
+
+/// The areas of equal regions agree to this (relative): they are the double approximations of
+/// lazy exact sums, which depend on what other operations have made exact before (the
+/// schedules differ in that order), not on the regions.
+constexpr double kAreaAgreement = 1e-9;
+
+/// Compares the two runs' traces and areas, and says on stderr which differ.
+void CompareColdRuns(ColdReport* report) {
+  const ColdRun &a = report->runs[0], &b = report->runs[1];
+  report->same_traces = a.traces == b.traces;
+  for (std::size_t r = 0; r < a.traces.size() && r < b.traces.size(); ++r) {
+    if (a.traces[r] == b.traces[r]) continue;
+    for (const auto& [key, trace] : a.traces[r]) {
+      const auto other = b.traces[r].find(key);
+      if (other == b.traces[r].end() || other->second != trace) {
+        std::fprintf(stderr, "capture_bench: region %zu: the trace of the slice at %.9f rad differs\n", r, key * 1e-9);
+      }
+    }
+  }
+  bool areas_agree = a.areas.size() == b.areas.size();
+  for (std::size_t k = 0; k < std::min(a.areas.size(), b.areas.size()); ++k) {
+    const double difference = std::abs(a.areas[k] - b.areas[k]) / std::max(std::abs(a.areas[k]), 1e-300);
+    report->max_area_difference = std::max(report->max_area_difference, a.areas[k] == b.areas[k] ? 0.0 : difference);
+    if (difference > kAreaAgreement) {
+      std::fprintf(stderr, "capture_bench: (region, slice) %zu: areas %.17g and %.17g\n", k, a.areas[k], b.areas[k]);
+      areas_agree = false;
+    }
+  }
+  report->same_regions = report->same_traces && areas_agree;
+}
 
 ColdReport RunColdComparison(const HandGeometry& hand, const RunConfig& config) {
   ColdReport report;
@@ -515,7 +581,7 @@ ColdReport RunColdComparison(const HandGeometry& hand, const RunConfig& config) 
   report.runs.push_back(RunColdBox(hand, config, false));
   report.runs.push_back(RunColdBox(hand, config, true));
   report.regions = report.runs.back().regions;
-  report.same_regions = report.runs[0].areas == report.runs[1].areas;
+  CompareColdRuns(&report);
   report.full = config.cold_apertures.empty() && config.cold_slices.empty();
   return report;
 }
@@ -530,9 +596,10 @@ void PrintCold(const ColdReport& cold) {
                 r.cpu_s / r.wall_s, r.simulations, r.wall_s / static_cast<double>(cold.regions));
   }
   const ColdRun &old_run = cold.runs.front(), &new_run = cold.runs.back();
-  std::printf("serial/parallel: wall %sx, CPU %sx; regions %s; goal (9 apertures + sweep, 36 slices) < 60 s wall: %s\n",
+  std::printf("serial/parallel: wall %sx, CPU %sx; traces %s, areas %s (largest relative difference %.2g); goal (9 "
+              "apertures + sweep, 36 slices) < 60 s wall: %s\n",
               Ratio(old_run.wall_s / new_run.wall_s).c_str(), Ratio(old_run.cpu_s / new_run.cpu_s).c_str(),
-              cold.same_regions ? "identical" : "DIFFER",
+              cold.same_traces ? "identical" : "DIFFER", cold.same_regions ? "agree" : "DIFFER", cold.max_area_difference,
               cold.full ? (new_run.wall_s < 60 ? "met" : "MISSED") : "not measured (a reduced set)");
 }
 
@@ -546,7 +613,9 @@ Json ColdJson(const ColdReport& cold) {
           {"slices", cold.slices},
           {"push_distance_m", kPushDistance},
           {"runs", runs},
+          {"identical_traces", cold.same_traces},
           {"identical_regions", cold.same_regions},
+          {"max_relative_area_difference", cold.max_area_difference},
           {"ratio_wall_serial_over_parallel", cold.runs.front().wall_s / cold.runs.back().wall_s},
           {"goal_under_60s_wall_met", cold.full ? Json(cold.runs.back().wall_s < 60) : Json()}};
 }
@@ -796,7 +865,8 @@ int main(int argc, char** argv) {
     }
     // The two schedules must trace the same regions (the smoke run checks it).
     if (!cold.same_regions) {
-      std::fprintf(stderr, "capture_bench: error: the serial and parallel cold-box regions differ\n");
+      std::fprintf(stderr, "capture_bench: error: the serial and parallel cold-box %s differ\n",
+                   cold.same_traces ? "region areas" : "traces");
       return 1;
     }
   } catch (const std::exception& e) {

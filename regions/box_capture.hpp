@@ -37,10 +37,10 @@
 /// orientations between the traced ones (box_counterexample_test.cpp).
 ///
 /// Cost: nearly all of it is simulation, about 46 orientations x 4 extremes per lateral sample
-/// and 100 to 440 lateral samples per 10 degree slice (a=0.16 m: 12,900 to 78,600 simulations per
-/// slice, 375,000 per aperture), 0.1 to 0.5 ms each. Measured on the juice box: 99.8% of the
+/// and 100 to 440 lateral samples per 10 degree slice (a=0.16 m: 15,000 to 80,000 simulations per
+/// slice, 391,000 per aperture), 0.05 to 0.4 ms each. Measured on the juice box: 99.8% of the
 /// simulations are of captured lines, which must all run to capture (an early exit on a failing
-/// extreme or orientation saves nothing), at 120 to 200 adaptive steps each (the midpoint rule at
+/// extreme or orientation saves nothing), at 150 to 220 adaptive steps each (the midpoint rule at
 /// step_error 1e-8; 1e-7 would take 1.7x fewer steps but moves 1.3% of capture travels by more
 /// than the 0.1 mm simulation margin against fixed 0.1 mm steps, so it is not used). Lateral
 /// samples run in parallel, and so do the capture lines of each lateral sample's uniform theta
