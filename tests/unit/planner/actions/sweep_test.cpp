@@ -48,11 +48,13 @@ TEST(SweepTest, AnUngraspableBinIsSweptOutOfTheNegativeGoalRegion) {
   ExpectSweptOutOfTheStrip(kTestData + "/scenes/actions/sweep_bin.yaml", "bin", 0.05);
 }
 
-// Disabled: the search now ends (about 4 min in Release; it did not finish in 16 min before the
-// touched band's footprints were kept), but finds no sweep: the band's footprints, bounded by its
-// projection dilated by the bounding disk (0.125 m), span about 0.8 m along the sweeping surface
-// and 0.375 m across it (0.32 m^2), so they never leave the strip while on the 0.8 m deep table.
-// A tighter footprint of the band (per slice, as VerifyAction's VolumeOuter) is the next step.
+// Disabled: the search ends (60-90 s in Release) but finds no sweep, and not for want of a
+// tighter footprint: the touched band holds every pose touching the sweeping surface at every
+// orientation, its back and ends included, so it reaches 0.27 m behind the surface and 0.72 m along
+// it; a per-slice footprint of it is only 0.1 % smaller than the projection grown by the bounding
+// disc, and even on a 1.6 x 1.2 m table no sweep of at most 0.3 m (what box traces hold for) moves
+// it out of the strip. The next step is a band of the poses a swept box can reach (in front of
+// the surface: a mechanics argument from the tracer).
 TEST(SweepTest, DISABLED_AnUngraspableBoxIsSweptOutOfTheNegativeGoalRegion) {
   const ActionEnvironment env = Environment(kTestData + "/scenes/actions/sweep_box.yaml");
   GoalSpec goal = StableGoal(env);
