@@ -14,9 +14,11 @@ export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 # The sanitizer run looks for memory errors, not statistics: it leaves out the tests that repeat
 # the same code on the full tabletop or at default tracing resolution (each 2-4 min under ASan;
 # the Release run keeps them), whose small-scene variants (lone can, box behind the can, bin,
-# coarse traces) it runs.
+# coarse traces) it runs, and the two box soundness tests, which trace a box slice at full
+# resolution (11+ min each under ASan; the counterexample searches, the tightness test and the
+# concurrent-trace test run the same tracer under the sanitizers in under 20 s each).
 exclude=()
 if [ "${1:-}" = "--sanitize" ]; then
-  exclude=(-E '^(Tabletop[A-Za-z]*Test\.|PushGraspTest\.FindsAPushGraspOfTheCanOnTheDefaultTabletop|GraspCommandTest\.(FindsAPushGraspOfTheTabletopCan|CanBehindTheCan)|PrecomputeCommandTest\.(FillsTheCacheOnce|UnwritableCache)|GoToActionTest\.PathIntoTheShelf|BoxCaptureTest\.ParallelOrientations|CaptureLibraryTest\.CorruptFiles)')
+  exclude=(-E '^(Tabletop[A-Za-z]*Test\.|PushGraspTest\.FindsAPushGraspOfTheCanOnTheDefaultTabletop|GraspCommandTest\.(FindsAPushGraspOfTheTabletopCan|CanBehindTheCan)|PrecomputeCommandTest\.(FillsTheCacheOnce|UnwritableCache)|GoToActionTest\.PathIntoTheShelf|BoxCaptureTest\.ParallelOrientations|CaptureLibraryTest\.CorruptFiles|CaptureSoundnessTest\.Box(PosesInsideAreCapturedAtEveryExtreme|SweepPosesInsideAreTouchedAndKeptAtEveryExtreme))')
 fi
 ctest --test-dir "$build_dir" --output-on-failure -j 2 "${exclude[@]}"
