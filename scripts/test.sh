@@ -16,9 +16,13 @@ export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 # the Release run keeps them), whose small-scene variants (lone can, box behind the can, bin,
 # coarse traces) it runs, and the two box soundness tests, which trace a box slice at full
 # resolution (11+ min each under ASan; the counterexample searches, the tightness test and the
-# concurrent-trace test run the same tracer under the sanitizers in under 20 s each).
+# concurrent-trace test run the same tracer under the sanitizers in under 20 s each), and five
+# of the seven forward-simulation tests of the actions (70-85 s each under ASan, nearly all of it
+# the same push-grasp search; two lone-can ones stay, and PushGraspTest covers the box-behind scene),
+# and two sampling sweeps of the cylinder's closed form (90-130 s; its other tests stay). With
+# all of these in, a clean-clone .ci/run took 63.5 min on this machine; they are ~25 min of it.
 exclude=()
 if [ "${1:-}" = "--sanitize" ]; then
-  exclude=(-E '^(Tabletop[A-Za-z]*Test\.|PushGraspTest\.FindsAPushGraspOfTheCanOnTheDefaultTabletop|GraspCommandTest\.(FindsAPushGraspOfTheTabletopCan|CanBehindTheCan)|PrecomputeCommandTest\.(FillsTheCacheOnce|UnwritableCache)|GoToActionTest\.PathIntoTheShelf|BoxCaptureTest\.ParallelOrientations|CaptureLibraryTest\.CorruptFiles|CaptureSoundnessTest\.Box(PosesInsideAreCapturedAtEveryExtreme|SweepPosesInsideAreTouchedAndKeptAtEveryExtreme))')
+  exclude=(-E '^(Tabletop[A-Za-z]*Test\.|PushGraspTest\.FindsAPushGraspOfTheCanOnTheDefaultTabletop|GraspCommandTest\.(FindsAPushGraspOfTheTabletopCan|CanBehindTheCan)|PrecomputeCommandTest\.(FillsTheCacheOnce|UnwritableCache)|GoToActionTest\.PathIntoTheShelf|BoxCaptureTest\.ParallelOrientations|CaptureLibraryTest\.CorruptFiles|CaptureSoundnessTest\.Box(PosesInsideAreCapturedAtEveryExtreme|SweepPosesInsideAreTouchedAndKeptAtEveryExtreme)|LoneCanSimulationTest\.(PushGraspCapturesEveryStartOnUsBoundaryAtTheExtremes|AHalfLengthPushLeavesStartsUncapturedAndOutsideNu|HandBuiltSweepKeepsEveryStartInsideNu)|CanBoxBehindSimulationTest\.|CaptureSoundnessTest\.CylinderPosesInsideAreCapturedAtEveryExtreme|DiskCaptureTest\.EveryRadiusApertureAndDistanceUpToTheLimitGivesAValidPolygon)')
 fi
 ctest --test-dir "$build_dir" --output-on-failure -j 2 "${exclude[@]}"
