@@ -39,18 +39,35 @@ PolygonSet PushGraspProfileOuter(const mechanics::HandGeometry& hand, double ape
   return PolygonSet::UnionOf(PushGraspProfilePiecesOuter(hand, aperture));
 }
 
+namespace {
+/// One convex piece swept from the frame X_WF along its +y over [from, to]: the hull of its two
+/// ends (exact, an outer bound of the swept piece since the piece is convex).
+PolygonSet SweptPieceOuter(const PolygonSet& piece, const geometry::RigidTransform2& X_WF, double from, double to) {
+  return piece.SweptHull({0, from}, {0, to}).Transformed(X_WF);
+}
+
+}  // namespace
+
 regions::WorkspaceVolume SweptAlongYOuter(const std::vector<PolygonSet>& convex_pieces_in_frame,
                                           const geometry::RigidTransform2& X_WF, double from, double to, double z0,
                                           double z1) {
   std::vector<PolygonSet> swept;
   for (const PolygonSet& piece : convex_pieces_in_frame)
-    swept.push_back(piece.SweptHull({0, from}, {0, to}).Transformed(X_WF));
+    swept.push_back(SweptPieceOuter(piece, X_WF, from, to));
   return regions::WorkspaceVolume::Prism(PolygonSet::UnionOf(swept), z0, z1);
 }
 
 namespace {
 
 enum class GraspMode { kPush, kDirect };
+
+/// A box containing every slice's positions (a cheap outer bound of the region's projection).
+template <geometry::Bound kBound, class Frame>
+geometry::Box2d PositionsBox(const regions::PoseRegion<kBound, Frame>& region) {
+  geometry::Box2d box;
+  for (const regions::Slice& slice : region.slices()) box.Extend(slice.xy.Bounds());
+  return box;
+}
 
 /// What the hand's profile pieces (convex, in the hand frame) meet when swept from X_WH along
 /// its +y over [from, to]: each piece's swept hull on its own (their union is SweptProfileOuter;
@@ -61,7 +78,7 @@ Contacts SweptPiecesMeet(const ActionEnvironment& env, const ActionWorld& world,
   const geometry::RigidTransform2 X = X_WH.ToExact();
   Contacts contacts;
   for (const PolygonSet& piece : pieces_in_hand) {
-    const PolygonSet swept = piece.SweptHull({0, from}, {0, to}).Transformed(X);
+    const PolygonSet swept = SweptPieceOuter(piece, X, from, to);
     contacts.Merge(world.VolumeMeets(regions::WorkspaceVolume::Prism(swept, z0, z1)), env.objects());
   }
   return contacts;
@@ -110,8 +127,7 @@ ActionResult SearchGrasp(const ActionEnvironment& env, const std::string& object
   if (mode == GraspMode::kDirect) {
     for (double aperture : apertures) {
       direct_regions.push_back(regions::DirectGraspRegionInner(object.shape, hand, aperture));
-      geometry::Box2d box;
-      for (const regions::Slice& slice : direct_regions.back().slices()) box.Extend(slice.xy.Bounds());
+      const geometry::Box2d box = PositionsBox(direct_regions.back());
       direct_depths.push_back(box.IsEmpty() ? std::nullopt : std::optional<double>((box.min.y() + box.max.y()) / 2));
     }
   }
@@ -172,8 +188,7 @@ ActionResult SearchGrasp(const ActionEnvironment& env, const std::string& object
       // strip the fingers sweep, |x| < a/2 + finger radius + the object's bounding radius, is
       // never pushed between them (the palm, if wider, pushes it outside a finger), and neither
       // is it inside the direct-grasp region.
-      geometry::Box2d u_box0;
-      for (const regions::Slice& slice : u_in_hand0.slices()) u_box0.Extend(slice.xy.Bounds());
+      const geometry::Box2d u_box0 = PositionsBox(u_in_hand0);
       const double reach = aperture / 2 + hand.finger_radius + object.shape.BoundingRadius();
       for (double offset : internal::LateralOffsets(0, -aperture, aperture, options.lateral_step)) {
         if (u_box0.min.x() - offset <= -reach || u_box0.max.x() - offset >= reach) continue;
@@ -279,8 +294,7 @@ ActionResult SearchGrasp(const ActionEnvironment& env, const std::string& object
         for (const auto& sample : nu) {
           // Every footprint lies within the bounding radius of its pose's position; the margin
           // covers the outer polygons' excess over the discs they bound.
-          geometry::Box2d box;
-          for (const regions::Slice& slice : sample.region.slices()) box.Extend(slice.xy.Bounds());
+          geometry::Box2d box = PositionsBox(sample.region);
           const double margin = 1.1 * object.shape.BoundingRadius() + 1e-3;
           box.min -= geometry::Vec2::Constant(margin);
           box.max += geometry::Vec2::Constant(margin);
