@@ -1,6 +1,7 @@
 #include "regions/box_capture.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -29,6 +30,8 @@ using mechanics::kCircleSides;
 namespace {
 
 constexpr double kNever = -std::numeric_limits<double>::infinity();
+/// How far below a sweep's front line a kept box may hang (BoxCapture::SweepDrop).
+constexpr double kSweepDrop = 0.02;
 /// Half-width of the thin rectangle standing in for the segment the C-obstacle is swept along.
 constexpr double kSweepHalfWidth = 1e-9;
 
@@ -42,6 +45,14 @@ PolygonSet CapsuleOuter(const RoundedSegment& part) {
   const PolygonSet ends = PolygonSet::Disk(part.a, part.radius, kCircleSides, Bound::kOuter)
                               .Union(PolygonSet::Disk(part.b, part.radius, kCircleSides, Bound::kOuter));
   return ends.ConvexHull();
+}
+
+/// The largest value of rho sin(t + phi) over t in [lo, hi].
+double MaxSinusoid(double rho, double phi, double lo, double hi) {
+  // Its peak at t + phi = pi/2 + 2 pi k, if one lies in the interval; else an end.
+  const double first_peak = M_PI / 2 - phi + 2 * M_PI * std::ceil((lo - (M_PI / 2 - phi)) / (2 * M_PI));
+  if (first_peak <= hi) return rho;
+  return std::max(rho * std::sin(lo + phi), rho * std::sin(hi + phi));
 }
 
 /// A slice interval up to symmetries: a half turn and the mirror x -> -x, theta -> -theta.
@@ -121,6 +132,57 @@ BoxCapture::BoxCapture(const ObjectShape& shape, const HandGeometry& hand, doubl
                                            [](const Vec2& c) { return c.isZero(); });
 }
 
+namespace {
+
+/// The footprint's corners at `pose` (a box).
+std::array<Vec2, 4> PlacedCorners(const ObjectShape& box, const mechanics::SimulatedPose& pose) {
+  const double hx = box.size_x() / 2, hy = box.size_y() / 2, c = std::cos(pose.theta), s = std::sin(pose.theta);
+  std::array<Vec2, 4> placed = {Vec2(hx, hy), Vec2(-hx, hy), Vec2(-hx, -hy), Vec2(hx, -hy)};
+  for (Vec2& p : placed) p = Vec2(pose.x + c * p.x() - s * p.y(), pose.y + s * p.x() + c * p.y());
+  return placed;
+}
+
+}  // namespace
+
+double LowestPointY(const ObjectShape& shape, const mechanics::SimulatedPose& pose) {
+  if (shape.kind() == ObjectShape::Kind::kCylinder) return pose.y - shape.radius();
+  double lowest = INFINITY;
+  for (const Vec2& p : PlacedCorners(shape, pose)) lowest = std::min(lowest, p.y());
+  return lowest;
+}
+
+bool DrivenByFlatFront(const ObjectShape& shape, const mechanics::SimulatedPose& pose, const RoundedSegment& surface,
+                       double tolerance) {
+  const double line = surface.a.y() + surface.radius + tolerance;
+  const double lo = std::min(surface.a.x(), surface.b.x()), hi = std::max(surface.a.x(), surface.b.x());
+  // The x extent of the footprint's part on or below `line`, if any.
+  double x_min = INFINITY, x_max = -INFINITY;
+  if (shape.kind() == ObjectShape::Kind::kCylinder) {
+    const double below = line - (pose.y - shape.radius());
+    if (below < 0) return false;
+    const double half_chord = below >= shape.radius() ? shape.radius()
+                                                      : std::sqrt(below * (2 * shape.radius() - below));
+    x_min = pose.x - half_chord;
+    x_max = pose.x + half_chord;
+  } else {
+    const std::array<Vec2, 4> placed = PlacedCorners(shape, pose);
+    for (std::size_t i = 0; i < 4; ++i) {
+      const Vec2& p = placed[i];
+      const Vec2& q = placed[(i + 1) % 4];
+      if (p.y() <= line) {
+        x_min = std::min(x_min, p.x());
+        x_max = std::max(x_max, p.x());
+      }
+      if ((p.y() - line) * (q.y() - line) < 0) {  // the edge crosses the line
+        const double x = p.x() + (q.x() - p.x()) * (line - p.y()) / (q.y() - p.y());
+        x_min = std::min(x_min, x);
+        x_max = std::max(x_max, x);
+      }
+    }
+  }
+  return x_min <= hi && x_max >= lo;
+}
+
 double BoxCapture::SimulationMargin() const { return std::max(1e-4, options_.simulation.step); }
 
 TracingTolerance BoxCapture::Tolerance() const {
@@ -142,15 +204,22 @@ double BoxCapture::CaptureLine(double x, double theta) const {
   // Start far enough in front that nothing touches; T = start height - travel at capture.
   const double far = hand_.finger_length + shape_.BoundingRadius() + 0.01;
   SimulationOptions sim = options_.simulation;
-  sim.record_trajectory = false;
+  sim.record_trajectory = action_ == PushAction::kSweep;  // every pose is checked
   sim.max_travel = far + options_.max_travel_after_contact;
   sim.max_travel_after_contact = options_.max_travel_after_contact;
   double worst = INFINITY;
   for (const PushParameters& params : extremes_) {
     const SimulationResult r = SimulatePush(shape_, {0, x, far, theta}, profile_, params, sim);
     if (action_ == PushAction::kSweep) {
-      // Kept: touched, and still being pushed (not escaped or jammed) max_travel_after_contact on.
+      // Kept: touched, not escaped or jammed, never more than SweepDrop() below the front line
+      // from the first contact on, and driven by the flat front at the end.
       if (!(r.outcome == PushOutcome::kMaxTravel && r.first_contact_travel < INFINITY)) return kNever;
+      const RoundedSegment& surface = profile_.parts.front();
+      const double lowest_allowed = surface.a.y() + surface.radius - SweepDrop();
+      for (const mechanics::SimulatedPose& pose : r.trajectory) {
+        if (pose.travel >= r.first_contact_travel && LowestPointY(shape_, pose) < lowest_allowed) return kNever;
+      }
+      if (!DrivenByFlatFront(shape_, r.final_pose, surface, SimulationMargin())) return kNever;
       worst = std::min(worst, far - r.first_contact_travel);
       continue;
     }
@@ -309,16 +378,27 @@ PolygonSet BoxCapture::FrontRegion(const ThetaInterval& theta) const {
   return window.Difference(PolygonSet::UnionOf(obstacles));
 }
 
-PolygonSet BoxCapture::CertainPenetrationInner(double depth) const {
-  return profile_.DilatedInner(std::min(shape_.size_x(), shape_.size_y()) / 2 - depth);
-}
+double BoxCapture::SweepDrop() const { return kSweepDrop; }
 
-PolygonSet BoxCapture::ContactBandOuter(const ThetaInterval& theta, double tolerance) const {
+PolygonSet BoxCapture::SweepBandOuter(const ThetaInterval& theta, double tolerance) const {
   PUSHGRASP_REQUIRE(std::isfinite(tolerance) && tolerance > 0, "the contact tolerance must be finite and > 0");
-  std::vector<PolygonSet> obstacles = ObstaclePiecesOuter(theta);
-  const PolygonSet grow = PolygonSet::Rectangle({-tolerance, -tolerance}, {tolerance, tolerance});
-  for (PolygonSet& piece : obstacles) piece = piece.MinkowskiSum(grow);
-  return PolygonSet::UnionOf(obstacles).Difference(CertainPenetrationInner(tolerance));
+  PUSHGRASP_REQUIRE(action_ == PushAction::kSweep, "the sweep band is a sweep's");
+  const RoundedSegment& surface = profile_.parts.front();
+  const double front = surface.a.y() + surface.radius, t = std::max(tolerance, SimulationMargin());
+  // The lowest point's depth below the centre, depth(theta) = hx |sin theta| + hy |cos theta|,
+  // bounded exactly over the slice: its largest value is the largest of a corner's depth
+  // -(R(theta) c).y = rho sin(theta + phi + pi) (rho, phi the corner's polar coordinates); it is
+  // concave between multiples of pi/2, so its smallest value is at an end or at one of those.
+  const double hx = shape_.size_x() / 2, hy = shape_.size_y() / 2;
+  const auto depth = [&](double a) { return hx * std::abs(std::sin(a)) + hy * std::abs(std::cos(a)); };
+  double deepest = 0, shallowest = std::min(depth(theta.lo), depth(theta.hi));
+  for (const Vec2& c : {Vec2(hx, hy), Vec2(-hx, hy), Vec2(-hx, -hy), Vec2(hx, -hy)})
+    deepest = std::max(deepest, MaxSinusoid(c.norm(), std::atan2(c.y(), c.x()) + M_PI, theta.lo, theta.hi));
+  for (double k = std::ceil(theta.lo / (M_PI / 2)); k * M_PI / 2 <= theta.hi; ++k)
+    shallowest = std::min(shallowest, depth(k * M_PI / 2));
+  const double reach = shape_.BoundingRadius() + surface.radius;
+  return PolygonSet::Rectangle({surface.a.x() - reach, front - SweepDrop() + shallowest - t},
+                               {surface.b.x() + reach, front + deepest + t});
 }
 
 PolygonSet BoxCapture::SliceRegion(const CaptureTrace& trace, const PolygonSet& front, double distance) const {

@@ -3,10 +3,13 @@
 /// closed form is known for boxes), for the two pushing actions:
 ///  - push-grasp (push-grasp profile, hand frame): captured = touching the palm between the
 ///    fingers and moving rigidly with the hand;
-///  - sweep (sweep profile, sweep frame): captured = touched within the sweep distance and not
-///    lost (escaped round an end of the surface, or jammed) before the sweep ends (paper, section
-///    III-B). Traced as "still being pushed max_travel_after_contact after first contact", so the
-///    region holds for sweeps up to that long.
+///  - sweep (sweep profile, sweep frame): captured = touched within the sweep distance and kept
+///    until the sweep ends (paper, section III-B). Kept: at every simulated pose from the first
+///    contact on, the footprint's lowest point is at most SweepDrop() below the front line (a
+///    box tilted onto a rounded end hangs over it while it turns flush), and at
+///    max_travel_after_contact after the first contact the box is DrivenByFlatFront. So the
+///    region holds for sweeps up to that long, and a box that slides round an end (pushed
+///    sideways off it, or grazing it beside the surface with no forward progress) is lost.
 ///
 /// Translation invariance reduces the capture region to one function per orientation: with
 /// T(x, theta) the start height of a push that is captured after exactly zero travel (push-grasp:
@@ -106,6 +109,17 @@ struct CaptureTrace {
 /// The pushing action whose capture is traced (see the file comment).
 enum class PushAction { kPushGrasp, kSweep };
 
+/// Whether `shape` at `pose` (pusher frame) is driven by the flat front of the sweeping
+/// `surface`, a rounded segment parallel to x whose front is the line y = a.y + radius: some
+/// point of the footprint within `tolerance` of that line (or below it, penetrating) lies over
+/// the flat part, a.x <= x <= b.x. A contact on the flat part pushes along +y whatever the
+/// friction, so the object's contact point moves forward with the surface; one touching only a
+/// rounded end is pushed sideways off it. What a kept object of a sweep is, at every pose.
+bool DrivenByFlatFront(const ObjectShape& shape, const mechanics::SimulatedPose& pose,
+                       const mechanics::RoundedSegment& surface, double tolerance);
+/// The y of the lowest point of `shape`'s footprint at `pose`.
+double LowestPointY(const ObjectShape& shape, const mechanics::SimulatedPose& pose);
+
 class BoxCapture {
  public:
   /// Throws std::invalid_argument for a non-box shape, an aperture the hand cannot take (for a
@@ -132,14 +146,18 @@ class BoxCapture {
   /// operations on outer bounds of the hand and of the swept footprint.
   PolygonSet FrontRegion(const ThetaInterval& theta) const;
 
-  /// Outer bound of the positions where the footprint, at some theta of the slice, is within
-  /// `tolerance` of the pusher without certainly penetrating it: the pusher's C-obstacle dilated
-  /// by `tolerance`, less CertainPenetrationInner(tolerance). Where a box being pushed can be.
-  PolygonSet ContactBandOuter(const ThetaInterval& theta, double tolerance) const;
-  /// Inner bound of the positions where the footprint penetrates the pusher at every
-  /// orientation by more than `depth`: the pusher dilated by the footprint's inradius less
-  /// `depth` (the inscribed disk then reaches into it).
-  PolygonSet CertainPenetrationInner(double depth) const;
+  /// Sweeps: outer bound of the positions, at the orientations of the slice, where a kept box
+  /// can be at any travel from its first contact on (see the file comment), to max(`tolerance`,
+  /// SimulationMargin()). A rectangle: the footprint's lowest point between SweepDrop() below
+  /// the front line and the line (it touches the surface, whose top is the front line), so the
+  /// centre lies that point's depth above it (bounded over the slice); and a point touching the
+  /// surface, so the centre lies within the bounding radius of the surface's x extent.
+  PolygonSet SweepBandOuter(const ThetaInterval& theta, double tolerance) const;
+  /// Sweeps: how far below the front line a kept box's lowest point may go (m), 2 cm: a box
+  /// tilted onto a rounded end hangs over it while it turns flush (a 0.2 x 0.15 m box at 0.2 rad
+  /// by 11 mm), one sliding round an end hangs by more. It bounds how far behind the front
+  /// line Volume(o, nu) of a sweep reaches.
+  double SweepDrop() const;
 
   /// Margin subtracted from the top for the simulator's step error (m).
   double SimulationMargin() const;

@@ -25,6 +25,14 @@ namespace fs = std::filesystem;
 
 namespace {
 
+/// Whether a stored trace's slice is the one asked for. A representative slice is reached from
+/// several slices by a half turn or a mirror, each adding pi or negating in floating point, so
+/// its ends can differ in the last bits depending on which slice asked first (the file name
+/// rounds them to 1e-9 rad); ends within 1e-12 rad are the same slice.
+bool SameSlice(const ThetaInterval& a, const ThetaInterval& b) {
+  return std::abs(a.lo - b.lo) <= 1e-12 && std::abs(a.hi - b.hi) <= 1e-12;
+}
+
 /// Trace files are tens of kilobytes; anything much larger is not one.
 constexpr std::uintmax_t kMaxTraceFileBytes = 64u << 20;
 
@@ -138,10 +146,12 @@ class DiskTraceStore final : public CaptureTraceStore {
           why = "model version " + std::to_string(file->model) + ", not " + std::to_string(kCaptureModelVersion);
           refused = &shared_->stale;
           file.reset();
-        } else if (file && (file->inputs != inputs_ || !(file->trace.theta == theta))) {
+        } else if (file && (file->inputs != inputs_ || !SameSlice(file->trace.theta, theta))) {
           why = file->inputs != inputs_ ? "other inputs" : "another slice";
           refused = &shared_->mismatched;
           file.reset();
+        } else if (file) {
+          file->trace.theta = theta;  // the slice asked for, to the last bit
         }
       } else if (why.empty()) {
         continue;  // no file here

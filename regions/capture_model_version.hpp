@@ -11,6 +11,6 @@
 
 namespace pushgrasp::regions {
 
-inline constexpr int kCaptureModelVersion = 2;
+inline constexpr int kCaptureModelVersion = 3;
 
 }  // namespace pushgrasp::regions

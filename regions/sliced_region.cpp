@@ -106,16 +106,28 @@ SlicedRegion SlicedRegion::Difference(const SlicedRegion& other) const {
   });
 }
 
+namespace {
+
+/// Slice ends closer than this (rad) are the same orientation in Contains: a frame change adds
+/// its rotation to every slice end, so slicings that share their ends in exact arithmetic can be
+/// a few ulps apart after one (a slice then seems to reach 1e-16 rad into its neighbour's). A
+/// footprint turned by 1e-12 rad moves by under 1e-12 m, far below every bound's tolerance.
+constexpr double kSameOrientation = 1e-12;
+
+}  // namespace
+
 bool SlicedRegion::Contains(const SlicedRegion& other) const {
   for (const Slice& s : other.slices_) {
     double covered_to = s.theta.lo;  // [s.lo, covered_to] is covered so far
     for (const Slice& t : slices_) {
+      const double overlap = std::min(t.theta.hi, s.theta.hi) - std::max(t.theta.lo, s.theta.lo);
+      if (overlap <= kSameOrientation && s.theta.Width() > kSameOrientation) continue;  // touching ends only
       if (!t.theta.Overlaps(s.theta)) continue;
-      if (t.theta.lo > covered_to) return false;  // a gap in theta
+      if (t.theta.lo > covered_to + kSameOrientation) return false;  // a gap in theta
       if (!t.xy.Contains(s.xy)) return false;
       covered_to = std::max(covered_to, t.theta.hi);
     }
-    if (covered_to < s.theta.hi) return false;
+    if (covered_to + kSameOrientation < s.theta.hi) return false;
   }
   return true;
 }

@@ -9,6 +9,7 @@
 
 #include "geometry/errors/contract.hpp"
 #include "regions/box_capture.hpp"
+#include "regions/volume.hpp"
 
 namespace pushgrasp::regions {
 
@@ -47,15 +48,15 @@ struct SweepCapture::Impl {
 
   const RoundedSegment& Surface() const { return profile.parts.front(); }
 
-  /// Boxes: the contact band of every slice, `tolerance` thick; it depends on neither U nor the
-  /// distance, so it is built once per tolerance.
+  /// Boxes: the sweep band of every slice, `tolerance` thick; it depends on neither U nor
+  /// the distance, so it is built once per tolerance.
   OuterRegion<frames::Sweep> BoxBand(double tolerance) const {
     const std::lock_guard<std::mutex> lock(band_mutex);
     auto found = bands.find(tolerance);
     if (found != bands.end()) return found->second;
     std::vector<Slice> slices;
     for (const ThetaInterval& t : UniformSlicing(options.slices, false))
-      slices.push_back({t, box->capture().ContactBandOuter(t, tolerance)});
+      slices.push_back({t, box->capture().SweepBandOuter(t, tolerance)});
     return bands.emplace(tolerance, OuterRegion<frames::Sweep>(SlicedRegion(std::move(slices)))).first->second;
   }
   mutable std::mutex band_mutex;
@@ -120,6 +121,16 @@ long long SweepCapture::Simulations() const { return impl_->box ? impl_->box->Si
 
 namespace {
 
+/// The orientations a region's slices span.
+ThetaInterval ThetaSpan(const OuterRegion<frames::Sweep>& region) {
+  ThetaInterval span{M_PI, -M_PI};
+  for (const Slice& slice : region.slices()) {
+    span.lo = std::min(span.lo, slice.theta.lo);
+    span.hi = std::max(span.hi, slice.theta.hi);
+  }
+  return span;
+}
+
 /// The bounding box of a region's positions: the slices' boxes merged (the box of the
 /// projection, without uniting the slices).
 geometry::Box2d PositionBounds(const OuterRegion<frames::Sweep>& region) {
@@ -140,19 +151,33 @@ std::vector<PosesAfterTravel<frames::Sweep>> SweepCapture::UncertaintyDuring(
   PUSHGRASP_REQUIRE(steps >= 1, "steps must be >= 1");
   RequireTolerance(tolerance);
   const OuterRegion<frames::Sweep> band = TouchedBandOuter(uncertainty_in_sweep, tolerance);
+  // U inside the region of d: every pose is touched by then (else nothing is known of when).
+  const bool traced = !impl_->box || distance <= impl_->box->capture().options().max_travel_after_contact;
+  const double touched_by =
+      traced && CertainlyInside(uncertainty_in_sweep, RegionOver(distance, ThetaSpan(uncertainty_in_sweep)).region)
+          ? distance
+          : INFINITY;
   std::vector<PosesAfterTravel<frames::Sweep>> along;
   for (int k = 0; k <= steps; ++k) {
     const double travel = k == steps ? distance : distance * k / steps;
-    SweepPosesAfterTravel parts = UncertaintyPartsAfter(uncertainty_in_sweep, travel, tolerance);
+    SweepPosesAfterTravel parts = UncertaintyPartsAfter(uncertainty_in_sweep, travel, touched_by, tolerance);
     along.push_back({travel, parts.touched ? parts.untouched.Union(band) : std::move(parts.untouched)});
   }
   return along;
 }
 
 SweepPosesAfterTravel SweepCapture::UncertaintyPartsAfter(const OuterRegion<frames::Sweep>& uncertainty_in_sweep,
-                                                          double travel, double tolerance) const {
+                                                          double travel, double touched_by, double tolerance) const {
   PUSHGRASP_REQUIRE(std::isfinite(travel) && travel >= 0, "the sweep travel must be finite and >= 0");
+  PUSHGRASP_REQUIRE(!std::isnan(touched_by), "touched_by must not be NaN");
   RequireTolerance(tolerance);
+  SweepPosesAfterTravel parts;
+  parts.travel = travel;
+  if (travel >= touched_by) {
+    // Every pose of U has been touched: all are in the band now.
+    parts.touched = !uncertainty_in_sweep.IsEmpty();
+    return parts;
+  }
   const ObjectShape& shape = impl_->shape;
   // Untouched poses certainly do not overlap the surface: a footprint's inscribed disk may not
   // reach into it.
@@ -168,8 +193,6 @@ SweepPosesAfterTravel SweepCapture::UncertaintyPartsAfter(const OuterRegion<fram
           ? penetrating
           : InnerRegion<frames::Sweep>(
                 SlicedRegion::FullCircle(certain.Union(certain.Translated(Vec2(0, -travel))).ConvexHull()));
-  SweepPosesAfterTravel parts;
-  parts.travel = travel;
   parts.untouched = uncertainty_in_sweep.Translated(Vec2(0, -travel)).Difference(passed_over);
   // Touched objects are in the band from the travel at which U's near edge can reach the surface.
   const geometry::Box2d extent = PositionBounds(uncertainty_in_sweep);
@@ -192,18 +215,21 @@ OuterRegion<frames::Sweep> SweepCapture::TouchedBandOuter(const OuterRegion<fram
 PolygonSet SweepCapture::TouchedFootprintOuter(const OuterRegion<frames::Sweep>& uncertainty_in_sweep,
                                                double tolerance) const {
   RequireTolerance(tolerance);
-  const auto footprints = [&](const OuterRegion<frames::Sweep>& band) {
+  if (!impl_->box) {
+    const OuterRegion<frames::Sweep> band = TouchedBandOuter(uncertainty_in_sweep, tolerance);
     return band.IsEmpty() ? PolygonSet()
                           : band.Projection().DilatedByDisk(impl_->shape.BoundingRadius(), geometry::Bound::kOuter);
-  };
-  if (!impl_->box) return footprints(TouchedBandOuter(uncertainty_in_sweep, tolerance));
+  }
   const std::lock_guard<std::mutex> lock(impl_->footprint_mutex);
   auto found = impl_->footprints.find(tolerance);
   if (found != impl_->footprints.end()) return found->second;
-  PolygonSet area = footprints(impl_->BoxBand(tolerance));
-  // The union of the slices' dilations keeps thousands of vertices, many on the hull's edges;
-  // when it is convex its hull is the same set (checked exactly) with half of them, and later
-  // containment tests take the convex fast path.
+  // Volume's footprint of the band (each slice's rectangle plus the footprint swept over the
+  // slice), with the sweep frame taken as the world's: the band is in front of the surface, so
+  // its footprints reach behind it only by how much the lowest point's depth varies in a slice.
+  PolygonSet area =
+      FootprintVolumeOuter(impl_->shape, impl_->BoxBand(tolerance).ChangedFrame(geometry::Pose2<frames::World, frames::Sweep>{}));
+  // When the union is convex its hull is the same set (checked exactly) with fewer vertices,
+  // and later containment tests take the convex fast path.
   if (!area.IsEmpty()) {
     PolygonSet hull = area.ConvexHull();
     if (hull == area) area = std::move(hull);

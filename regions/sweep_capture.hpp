@@ -14,11 +14,15 @@
 /// Disks reaching the rounded ends slide outwards and are left out (inner bound).
 ///
 /// Boxes: traced with the simulator (BoxCapture with PushAction::kSweep): the poses in front of
-/// the surface that it touches within d and that are still being pushed, at every parameter
-/// extreme, max_travel_after_contact (0.3 m by default) after first contact; so sweeps up to that
-/// long. A box pushed at a corner turns towards a face flush with the surface and may drift
-/// sideways meanwhile (slowly, at high friction and a large c), so poses near the ends are
-/// left out.
+/// the surface that it touches within d and that are kept, at every parameter extreme, until
+/// max_travel_after_contact (0.3 m by default) after first contact; so sweeps up to that long.
+/// Kept means: from the first contact on, the box's lowest point never more than
+/// BoxCapture::SweepDrop() (2 cm) below the front line (a box tilted onto a rounded end hangs
+/// over it while it turns flush), and driven by the flat front at the end (DrivenByFlatFront): a
+/// box that slides round an end is pushed sideways off it or grazes it beside the surface with
+/// no forward progress, and is lost. A box pushed at a corner turns towards a face flush
+/// with the surface and may drift sideways meanwhile (slowly, at high friction and a large c),
+/// so poses near the ends are left out.
 
 #include <memory>
 #include <vector>
@@ -69,29 +73,33 @@ class SweepCapture {
   /// Outer bounds of the object's poses during a sweep of distance d, for an object whose
   /// uncertainty region U (outer bound, sweep frame) lies in the sweep capture region: after
   /// travel s, the untouched part of UncertaintyPartsAfter united with TouchedBandOuter where
-  /// touched objects may be by then. steps + 1 samples s = k d / steps.
+  /// touched objects may be by then. steps + 1 samples s = k d / steps. If U lies in Region(d)
+  /// (checked), every pose is touched by d, so the last region is the band alone.
   std::vector<PosesAfterTravel<frames::Sweep>> UncertaintyDuring(const OuterRegion<frames::Sweep>& uncertainty_in_sweep,
                                                                  double distance, int steps,
                                                                  double tolerance = 1e-4) const;
   /// The two parts UncertaintyDuring unites at travel s >= 0 (outer bounds, same U): U moved by
   /// -s (not yet touched) less the poses that certainly penetrate the surface now or did at an
   /// earlier travel (the surface passed over them), and whether touched poses can be there yet
-  /// (U's near edge within reach of the surface). Lets callers bound the touched part's volume
-  /// once (TouchedFootprintOuter) instead of once per travel.
+  /// (U's near edge within reach of the surface). `touched_by`: a travel by which every pose of
+  /// U is touched, as U inside Region(touched_by) says (the caller's claim; +infinity if none is
+  /// known); from there on the untouched part is empty. Lets callers bound the touched part's
+  /// volume once (TouchedFootprintOuter) instead of once per travel.
   SweepPosesAfterTravel UncertaintyPartsAfter(const OuterRegion<frames::Sweep>& uncertainty_in_sweep, double travel,
-                                              double tolerance = 1e-4) const;
+                                              double touched_by, double tolerance = 1e-4) const;
   /// The band where touched objects travel, in the moving sweep frame, `tolerance` thick (outer;
   /// the same at every travel). Cylinders ride at y = R with their x unchanged (a band over U's x
-  /// extent, full circle); boxes may turn and drift while they settle, so their band is every
-  /// pose touching the surface, at every orientation (BoxCapture::ContactBandOuter; built once
-  /// per tolerance, independent of U).
+  /// extent, full circle); boxes may turn and drift while they settle but stay on the front of
+  /// the surface (what the traced region guarantees), so their band is every pose touching it
+  /// with its lowest point at most BoxCapture::SweepDrop() below the front line, at every
+  /// orientation (BoxCapture::SweepBandOuter; built once per tolerance, independent of U).
   OuterRegion<frames::Sweep> TouchedBandOuter(const OuterRegion<frames::Sweep>& uncertainty_in_sweep,
                                               double tolerance = 1e-4) const;
   /// Outer bound on the area the footprint covers at every pose of TouchedBandOuter (sweep
-  /// frame): the band's projection dilated by the footprint's bounding disk (circumscribed
-  /// polygon; a superset under any rigid motion too, so it may be moved with the sweep frame).
-  /// Boxes: computed once per tolerance and kept (thread-safe); a box's band has a slice per
-  /// orientation, and uniting them is the costly part of Volume(o, nu) during a sweep.
+  /// frame; an outer bound, so it may be moved with the sweep frame). Cylinders: the band's
+  /// projection dilated by the radius. Boxes: FootprintVolumeOuter of the band, computed once per
+  /// tolerance and kept (thread-safe); a box's band has a slice per orientation, and uniting
+  /// them is the costly part of Volume(o, nu) during a sweep.
   PolygonSet TouchedFootprintOuter(const OuterRegion<frames::Sweep>& uncertainty_in_sweep,
                                    double tolerance = 1e-4) const;
 

@@ -78,14 +78,15 @@ bool FootprintsInGoalIn(const PolygonSet& footprints_in_f, const geometry::Rigid
   return false;
 }
 
-/// nu[last] of a sweep of distance d from X_WS inside G, for a U inside its capture region:
+/// nu[last] of a sweep of distance d from X_WS inside G, for a U inside its capture region (so
+/// every pose is touched by d):
 /// each of its parts (SweepCapture::UncertaintyPartsAfter) is. The touched band's footprints
 /// (`touched`, sweep frame, computed once) bound the touched part in the moving sweep frame.
 bool EndsInGoal(const regions::SweepCapture& capture, const ObjectState& object,
                 const regions::OuterRegion<frames::Sweep>& u_in_sweep, const PolygonSet& touched, const SweepPose& X_WS,
                 double distance, double support_z, const GoalSpec& goal, const GoalAreas& areas) {
   const SweepPose X_WSd = X_WS * geometry::Pose2<frames::Sweep, frames::Sweep>{0, distance, 0};
-  const regions::SweepPosesAfterTravel parts = capture.UncertaintyPartsAfter(u_in_sweep, distance);
+  const regions::SweepPosesAfterTravel parts = capture.UncertaintyPartsAfter(u_in_sweep, distance, distance);
   if (parts.touched && !FootprintsInGoalIn(touched, X_WSd.ToExact(), areas)) return false;
   return CertainlyInGoal(object, parts.untouched.ChangedFrame(X_WSd), support_z, goal);
 }
@@ -128,8 +129,14 @@ ActionResult Sweep(const ActionEnvironment& env, const std::string& object_name,
                            "no sweep of up to " + Metres(longest) +
                                " captures U and ends with nu's last region inside G, in any direction and offset");
 
+  // A capture region's slice holds a position only if it is in front of the surface at every
+  // orientation of the slice, and a footprint's depth below its centre varies across a slice by up
+  // to the bounding radius times the slice's width: the surface starts that much further back
+  // than Volume(o, U) needs (a sweep has no minimum distance, so this only costs travel).
+  const double slice_width = 2 * M_PI / regions::CaptureOptions{}.slices;
+  const double slice_slack = object.shape.IsRotationallySymmetric() ? 0 : object.shape.BoundingRadius() * slice_width;
   for (const internal::Direction& direction : directions) {
-    const double back_off = std::max(0.0, options.back_off_margin - direction.lowest);
+    const double back_off = std::max(0.0, options.back_off_margin - direction.lowest) + slice_slack;
     bool direction_unreachable = false;
     for (double offset : internal::LateralOffsets((front_lo + front_hi) / 2, front_lo, front_hi, options.lateral_step)) {
       if (direction_unreachable) break;
@@ -204,7 +211,7 @@ ActionResult Sweep(const ActionEnvironment& env, const std::string& object_name,
         for (int k = 0; k <= steps; ++k) {
           const double travel = k == steps ? distance : distance * k / steps;
           const SweepPose X_WSs = X_WS * geometry::Pose2<frames::Sweep, frames::Sweep>{0, travel, 0};
-          const regions::SweepPosesAfterTravel parts = capture.UncertaintyPartsAfter(u_in_sweep, travel);
+          const regions::SweepPosesAfterTravel parts = capture.UncertaintyPartsAfter(u_in_sweep, travel, distance);
           const regions::OuterRegion<frames::World> untouched = parts.untouched.ChangedFrame(X_WSs);
           if (!contacts.avoid_hit)
             contacts.Merge(world.VolumeMeets(ObjectVolumeOuter(object, untouched, support_z)), env.objects());

@@ -82,8 +82,7 @@ template <class Succeeded>
 std::string CheckAtExtremes(const ObjectShape& shape, const PusherProfile& profile, const PushParameterRanges& ranges,
                             const Pose& pose, double max_travel, Succeeded succeeded) {
   SimulationOptions options;
-  options.record_trajectory = false;
-  options.max_travel = max_travel;
+  options.max_travel = max_travel;  // the trajectory is recorded: sweeps check every pose
   for (const PushParameters& params : ranges.Extremes()) {
     const SimulationResult r = SimulatePush(shape, {0, pose.x, pose.y, pose.theta}, profile, params, options);
     if (!succeeded(r)) {
@@ -264,12 +263,17 @@ TEST(CaptureSoundnessTest, CylinderSweepPosesStayInFrontAndInsideNu) {
   EXPECT_EQ(outside, 0);
 }
 
-/// Touched within the sweep distance and not lost (escaped or jammed) before it ends, at every
-/// extreme.
+/// Touched within the sweep distance and kept until it ends, at every extreme: not escaped or
+/// jammed, and at every simulated pose from the first contact on, the lowest point at most
+/// `drop` below the front line (BoxCapture::SweepDrop).
 std::string CheckSwept(const ObjectShape& shape, const PusherProfile& profile, const PushParameterRanges& ranges,
-                       const Pose& pose, double distance) {
+                       const Pose& pose, double distance, double drop) {
+  const double lowest_allowed = profile.parts.front().a.y() + profile.parts.front().radius - drop;
   return CheckAtExtremes(shape, profile, ranges, pose, distance, [&](const SimulationResult& r) {
-    return r.outcome == PushOutcome::kMaxTravel && r.first_contact_travel <= distance;
+    if (r.outcome != PushOutcome::kMaxTravel || r.first_contact_travel > distance) return false;
+    return std::all_of(r.trajectory.begin(), r.trajectory.end(), [&](const SimulatedPose& at) {
+      return at.travel < r.first_contact_travel || LowestPointY(shape, at) >= lowest_allowed - 1e-9;
+    });
   });
 }
 
@@ -285,6 +289,7 @@ TEST(CaptureSoundnessTest, BoxSweepPosesInsideAreTouchedAndKeptAtEveryExtreme) {
   cases.resize(BoxCases(cases.size()));
   const SweepCapture sweep(box, Hand(), 0.16, ranges);
   const PusherProfile profile = Hand().SweepProfile(0.16);
+  const double drop = BoxCapture(box, Hand(), 0.16, ranges, {}, PushAction::kSweep).SweepDrop();
   std::mt19937_64 rng(15);
   int simulated = 0, failures = 0;
   std::string first_failure;
@@ -292,7 +297,7 @@ TEST(CaptureSoundnessTest, BoxSweepPosesInsideAreTouchedAndKeptAtEveryExtreme) {
     const CaptureRegion region = sweep.RegionOver(c.distance, c.theta);
     ASSERT_FALSE(region.region.IsEmpty()) << "theta from " << c.theta.lo;
     for (const Pose& pose : SamplePoses(region.region.Untyped(), Samples() / static_cast<int>(cases.size()) + 1, rng)) {
-      const std::string failure = CheckSwept(box, profile, ranges, pose, c.distance);
+      const std::string failure = CheckSwept(box, profile, ranges, pose, c.distance, drop);
       ++simulated;
       if (!failure.empty() && failures++ < 20) first_failure += failure + "\n";
     }
@@ -309,8 +314,8 @@ TEST(CaptureSoundnessTest, BoxSweepRegionRefusesSweepsLongerThanItsTrace) {
   EXPECT_EQ(sweep.Simulations(), 0);
 }
 
-// nu along a box sweep (U moved until touched, then the band of poses touching the surface at
-// any orientation) holds every simulated pose at every sampled travel and extreme.
+// nu along a box sweep (U moved until touched, then the band of poses on the front of the
+// surface at any orientation) holds every simulated pose at every sampled travel and extreme.
 TEST(CaptureSoundnessTest, BoxSweepNuHoldsSimulatedPosesAlongTheSweep) {
   const ObjectShape box = ObjectShape::Box(0.10, 0.06, 0.20);
   const PushParameterRanges ranges = PushParameterRanges::Defaults(box);

@@ -48,14 +48,9 @@ TEST(SweepTest, AnUngraspableBinIsSweptOutOfTheNegativeGoalRegion) {
   ExpectSweptOutOfTheStrip(kTestData + "/scenes/actions/sweep_bin.yaml", "bin", 0.05);
 }
 
-// Disabled: the search ends (60-90 s in Release) but finds no sweep, and not for want of a
-// tighter footprint: the touched band holds every pose touching the sweeping surface at every
-// orientation, its back and ends included, so it reaches 0.27 m behind the surface and 0.72 m along
-// it; a per-slice footprint of it is only 0.1 % smaller than the projection grown by the bounding
-// disc, and even on a 1.6 x 1.2 m table no sweep of at most 0.3 m (what box traces hold for) moves
-// it out of the strip. The next step is a band of the poses a swept box can reach (in front of
-// the surface: a mechanics argument from the tracer).
-TEST(SweepTest, DISABLED_AnUngraspableBoxIsSweptOutOfTheNegativeGoalRegion) {
+// The box is swept flush or nearly so: its band (driven by the flat front) lies in front of the
+// surface, so a sweep of its depth and the strip's clears the strip.
+TEST(SweepTest, AnUngraspableBoxIsSweptOutOfTheNegativeGoalRegion) {
   const ActionEnvironment env = Environment(kTestData + "/scenes/actions/sweep_box.yaml");
   GoalSpec goal = StableGoal(env);
   // A strip through the box's spot, over its height: it must leave it.
