@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -27,6 +28,7 @@
 #include "planner/actions/scene_environment.hpp"
 #include "planner/io/robot_file.hpp"
 #include "planner/io/scene_file.hpp"
+#include "regions/capture_library.hpp"
 #include "regions/mechanics/push_simulator.hpp"
 #include "regions/sweep_capture.hpp"
 #include "regions/uncertainty_region.hpp"
@@ -62,8 +64,8 @@ int Samples() {
 /// is kept for what the environment does not hold: the Gaussian estimates and the options that
 /// define the true ellipsoid U.
 struct SceneCase {
-  explicit SceneCase(const std::string& path)
-      : scene(LoadScene(path)), env(MakeActionEnvironment(scene, LoadRobot(scene.robot->description))) {}
+  explicit SceneCase(const std::string& path, std::shared_ptr<regions::CaptureLibrary> captures = nullptr)
+      : scene(LoadScene(path)), env(MakeActionEnvironment(scene, LoadRobot(scene.robot->description), {}, captures)) {}
 
   const SceneObject& Object(const std::string& name) const {
     for (const SceneObject& o : scene.objects) {
@@ -392,6 +394,26 @@ TEST_F(LoneCanSimulationTest, HandBuiltSweepKeepsEveryStartInsideNu) {
 // avoidVol no sweep exists (every direction's hand or nu meets the box), so that scene has none.
 TEST_F(LoneCanSimulationTest, SweepKeepsEveryStartInUInsideNu) { CheckSweep(); }
 TEST_F(TabletopSimulationTest, SweepKeepsEveryStartInUInsideNu) { CheckSweep(); }
+
+// The box sweep of sweep_test.cpp: the cereal box (too wide to grasp) swept out of a 10 cm strip
+// over its spot, with the shipped traces. Every start in U, and every start on U's surface at
+// the parameter extremes, is touched within d, still pushed at its end, and inside nu along the
+// sweep and at its end: the box's band (poses on the front of the surface) holds them all.
+TEST(BoxSweepSimulationTest, SweepKeepsEveryStartInUInsideNu) {
+  regions::CaptureLibrary::Options library;
+  library.cache_dir = std::filesystem::path();  // write nothing
+  library.read_only_dirs = {kData + "/captures"};
+  const SceneCase c(kTestData + "/scenes/actions/sweep_box.yaml", std::make_shared<regions::CaptureLibrary>(library));
+  GoalSpec goal = StableGoal(c.env);
+  goal.ngr = regions::WorkspaceVolume::Prism(geometry::PolygonSet::Rectangle({-0.05, -0.4}, {0.05, 0.4}), 0.75, 1.2);
+  const ActionResult sweep = Sweep(c.env, "cereal_box", goal, {});
+  ASSERT_TRUE(sweep.Succeeded()) << sweep.reason;
+  const Action& action = *sweep.action;
+  ASSERT_EQ(action.kind, ActionKind::kSweep);
+  ASSERT_TRUE(NuSpansThePush(action));
+  ExpectEveryStartAsPromised(SimulateSweepStarts(c, action, Samples()), action, Samples());
+  ExpectEveryStartAsPromised(SimulateSweepStarts(c, action, Samples(), Starts::kBoundaryAtExtremes), action, Samples());
+}
 
 }  // namespace
 }  // namespace pushgrasp::planner
