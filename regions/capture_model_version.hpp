@@ -11,6 +11,6 @@
 
 namespace pushgrasp::regions {
 
-inline constexpr int kCaptureModelVersion = 3;
+inline constexpr int kCaptureModelVersion = 4;
 
 }  // namespace pushgrasp::regions

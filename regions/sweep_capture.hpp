@@ -4,7 +4,7 @@
 /// A sweep pushes with the outer side of the hand, closed by a straight line at the end of the
 /// wrist link (HandGeometry::SweepProfile): in the sweep frame (+y the sweep direction) a capsule
 /// whose flat front lies on y = 0 between x = -(finger_length - finger_radius) and
-/// x = wrist_length. A sweep needs no minimum distance; its capture region guarantees that the
+/// x = wrist_length - finger_radius, its rounded ends reaching the fingertip and the wrist end. A sweep needs no minimum distance; its capture region guarantees that the
 /// object is touched within the sweep distance and not lost round an end of the sweeping surface.
 ///
 /// Cylinders (disk footprint, COF at the centre): a disk whose centre lies over the flat front

@@ -109,8 +109,8 @@ ActionResult Sweep(const ActionEnvironment& env, const std::string& object_name,
   std::vector<PolygonSet> profile;
   for (const PolygonSet& piece : PushGraspProfilePiecesOuter(hand, aperture))
     profile.push_back(piece.Transformed(X_SH.ToExact()));
-  // The flat front of the sweeping surface (SweepProfile): x in [-(finger_length - r), wrist_length].
-  const double front_lo = -(hand.finger_length - hand.finger_radius), front_hi = hand.wrist_length;
+  // The flat front of the sweeping surface (SweepProfile): x in [-(finger_length - r), wrist_length - r].
+  const double front_lo = -(hand.finger_length - hand.finger_radius), front_hi = hand.wrist_length - hand.finger_radius;
   double longest = options.max_push_distance;
   if (object.shape.kind() == mechanics::ObjectShape::Kind::kBox)
     longest = std::min(longest, regions::BoxCaptureOptions{}.max_travel_after_contact);

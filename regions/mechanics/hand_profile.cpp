@@ -78,8 +78,10 @@ PusherProfile HandGeometry::PushGraspProfile(double aperture) const {
 PusherProfile HandGeometry::SweepProfile(double aperture) const {
   PushGraspProfile(aperture);  // the same limits on the aperture
   PusherProfile profile;
+  // The cap ends at the wrist end, not beyond it (issue 14): the axis stops a radius short of it.
   profile.parts.push_back({Vec2(-(finger_length - finger_radius), -finger_radius),
-                           Vec2(wrist_length, -finger_radius), finger_radius, RoundedSegment::Part::kFinger});
+                           Vec2(wrist_length - finger_radius, -finger_radius), finger_radius,
+                           RoundedSegment::Part::kFinger});
   return profile;
 }
 

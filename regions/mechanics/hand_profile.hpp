@@ -70,7 +70,10 @@ struct HandGeometry {
   /// finger_radius, palm_width/2)) meets the palm line. It is the paper's approximation: the
   /// outer side of the hand from the fingertip to the end of the wrist link, one capsule of
   /// radius finger_radius with its front on y = 0, axis from x = -(finger_length -
-  /// finger_radius) to x = wrist_length. Does not capture.
+  /// finger_radius) to x = wrist_length - finger_radius: the fingertip's round at one end, and
+  /// at the other a round that ends at the wrist end rather than a radius beyond it (the paper
+  /// closes that side with a straight line there; the round is inside that line, so a region
+  /// traced with it holds for the square end's contacts on the flat front). Does not capture.
   PusherProfile SweepProfile(double aperture) const;
 };
 

@@ -42,26 +42,27 @@ TEST(BoxCaptureTest, ParallelOrientationsTraceWhatTheSerialScheduleTraces) {
 }
 
 // What "kept" means for sweeps: driven by the flat front. The sweep surface's flat front is
-// y = 0 for x in [-0.078, 0.12] (finger_length - finger_radius, wrist_length).
+// y = 0 for x in [-0.078, 0.108] (finger_length - finger_radius, wrist_length - finger_radius),
+// its rounded ends reaching x = -0.09 and the wrist end x = 0.12.
 TEST(DrivenByFlatFrontTest, TellsTheFlatFaceFromTheRoundedEnds) {
   const mechanics::RoundedSegment surface = testing::BarrettLikeHand().SweepProfile(0.16).parts.front();
   const ObjectShape box = ObjectShape::Box(0.10, 0.06, 0.20);
   // Flush on its long side over the middle, and overhanging the wrist end by most of its width.
   EXPECT_TRUE(DrivenByFlatFront(box, {0, 0.0, 0.03, 0.0}, surface, 1e-4));
-  EXPECT_TRUE(DrivenByFlatFront(box, {0, 0.16, 0.03, 0.0}, surface, 1e-4));
+  EXPECT_TRUE(DrivenByFlatFront(box, {0, 0.15, 0.03, 0.0}, surface, 1e-4));
   // A corner down on the face, tilted.
   const double tilt = 0.4, depth = 0.05 * std::sin(tilt) + 0.03 * std::cos(tilt);
   EXPECT_TRUE(DrivenByFlatFront(box, {0, 0.0, depth, tilt}, surface, 1e-4));
   // The same a millimetre above the face: not touching.
   EXPECT_FALSE(DrivenByFlatFront(box, {0, 0.0, depth + 1e-3, tilt}, surface, 1e-4));
-  // Beside the wrist end, upright, its side along the motion grazing the end cap (x = 0.132).
-  EXPECT_FALSE(DrivenByFlatFront(box, {0, 0.132 + 0.03, -0.012, M_PI / 2}, surface, 1e-4));
+  // Beside the wrist end, upright, its side along the motion grazing the end cap (x = 0.12).
+  EXPECT_FALSE(DrivenByFlatFront(box, {0, 0.12 + 0.03, -0.012, M_PI / 2}, surface, 1e-4));
   // Past the fingertip end, low: nothing of it is over the face.
   EXPECT_FALSE(DrivenByFlatFront(box, {0, -0.078 - 0.06, 0.02, 0.0}, surface, 1e-4));
   // A can: its lowest point must be over the face.
   const ObjectShape can = ObjectShape::Cylinder(0.033, 0.12);
-  EXPECT_TRUE(DrivenByFlatFront(can, {0, 0.12, 0.033, 0.0}, surface, 1e-4));
-  EXPECT_FALSE(DrivenByFlatFront(can, {0, 0.12 + 0.02, 0.033, 0.0}, surface, 1e-4));
+  EXPECT_TRUE(DrivenByFlatFront(can, {0, 0.10, 0.033, 0.0}, surface, 1e-4));
+  EXPECT_FALSE(DrivenByFlatFront(can, {0, 0.10 + 0.02, 0.033, 0.0}, surface, 1e-4));
   EXPECT_FALSE(DrivenByFlatFront(can, {0, 0.0, 0.034, 0.0}, surface, 1e-4));
 }
 
@@ -74,7 +75,7 @@ TEST(BoxCaptureTest, SweepsDoNotKeepABoxSlidingRoundTheWristEnd) {
   const mechanics::HandGeometry hand = testing::BarrettLikeHand();
   const BoxCapture sweep(box, hand, 0.16, ranges, {}, PushAction::kSweep);
   const mechanics::PusherProfile profile = hand.SweepProfile(0.16);
-  const double x = 0.1125, theta = 1.329, far = 0.2;
+  const double x = 0.095, theta = 1.0, far = 0.2;
   mechanics::SimulationOptions options = sweep.options().simulation;
   options.max_travel = 0.6;
   options.max_travel_after_contact = sweep.options().max_travel_after_contact;

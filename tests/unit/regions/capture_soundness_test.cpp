@@ -31,6 +31,7 @@ using mechanics::PushOutcome;
 using mechanics::PushParameterRanges;
 using mechanics::PushParameters;
 using mechanics::PusherProfile;
+using mechanics::RoundedSegment;
 using mechanics::SimulatePush;
 using mechanics::SimulatedPose;
 using mechanics::SimulationOptions;
@@ -303,6 +304,40 @@ TEST(CaptureSoundnessTest, BoxSweepPosesInsideAreTouchedAndKeptAtEveryExtreme) {
     }
   }
   EXPECT_GE(simulated, Samples());
+  EXPECT_EQ(failures, 0) << first_failure;
+}
+
+// Issue 14, item 2: the sweep profile's round ends at the wrist end, inside the paper's straight
+// line there. Poses of the box sweep region are kept by a surface with a square wrist end too
+// (the same capsule closed by the end's top and face as straight segments), at every extreme.
+TEST(CaptureSoundnessTest, BoxSweepPosesInsideAreKeptByASquareWristEnd) {
+  const ObjectShape box = ObjectShape::Box(0.10, 0.06, 0.20);
+  const PushParameterRanges ranges = PushParameterRanges::Defaults(box);
+  const HandGeometry hand = Hand();
+  const SweepCapture sweep(box, hand, 0.16, ranges);
+  PusherProfile square = hand.SweepProfile(0.16);
+  const double r = hand.finger_radius, end = hand.wrist_length;
+  square.parts.push_back({Vec2(end - r, 0), Vec2(end, 0), 0.0, RoundedSegment::Part::kWrist});
+  square.parts.push_back({Vec2(end, 0), Vec2(end, -2 * r), 0.0, RoundedSegment::Part::kWrist});
+  std::mt19937_64 rng(17);
+  int simulated = 0, failures = 0;
+  std::string first_failure;
+  // Near the wrist end, where the two ends differ: flush, tilted and turned.
+  for (const ThetaInterval& theta : {ThetaInterval{0.0, 0.1}, ThetaInterval{0.55, 0.65}, ThetaInterval{1.0, 1.1},
+                                     ThetaInterval{-0.65, -0.55}}) {
+    const PolygonSet region = sweep.RegionOver(0.12, theta).region.Untyped().slices().front().xy;
+    const PolygonSet near_end = region.Intersection(PolygonSet::Rectangle({end - 0.08, -1}, {end + 0.2, 1}));
+    ASSERT_FALSE(near_end.IsEmpty()) << theta.lo;
+    const SlicedRegion sampled({{theta, near_end}});
+    for (const Pose& pose : SamplePoses(sampled, 100, rng)) {
+      const std::string failure = CheckAtExtremes(box, square, ranges, pose, 0.12, [&](const SimulationResult& result) {
+        return result.outcome == PushOutcome::kMaxTravel && result.first_contact_travel <= 0.12;
+      });
+      ++simulated;
+      if (!failure.empty() && failures++ < 10) first_failure += failure + "\n";
+    }
+  }
+  EXPECT_EQ(simulated, 400);
   EXPECT_EQ(failures, 0) << first_failure;
 }
 

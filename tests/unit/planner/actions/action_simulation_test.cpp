@@ -352,7 +352,7 @@ Action HandBuiltSweep(const SceneCase& c, const std::string& name, double direct
   const mechanics::HandGeometry& hand = c.env.hand();
   const double aperture = hand.apertures.back();
   const regions::SweepCapture& sweep = c.env.SweepCaptureOf(object);
-  const double x_middle = (hand.wrist_length - (hand.finger_length - hand.finger_radius)) / 2;
+  const double x_middle = (hand.wrist_length - hand.finger_radius - (hand.finger_length - hand.finger_radius)) / 2;
   // U's centre 1 cm further out than its reach along the direction: in front of the surface.
   const geometry::Box2d u_box = object.uncertainty.Projection().Bounds();
   const double reach = std::max(u_box.max.x() - u_box.min.x(), u_box.max.y() - u_box.min.y()) / 2;

@@ -70,6 +70,19 @@ TEST(LoadHand, BarrettHand) {
   }
   EXPECT_NO_THROW(hand.Validate());
   for (const double aperture : hand.apertures) EXPECT_TRUE(hand.PushGraspProfile(aperture).Captures()) << aperture;
+  // Issue 14, item 2: the sweeping surface runs from the fingertip to the wrist end and not
+  // beyond it (its round stayed a radius past the wrist end before).
+  for (const double aperture : hand.apertures) {
+    const mechanics::PusherProfile sweep = hand.SweepProfile(aperture);
+    double x_lo = INFINITY, x_hi = -INFINITY;
+    for (const mechanics::RoundedSegment& part : sweep.parts) {
+      x_lo = std::min({x_lo, part.a.x() - part.radius, part.b.x() - part.radius});
+      x_hi = std::max({x_hi, part.a.x() + part.radius, part.b.x() + part.radius});
+    }
+    EXPECT_NEAR(x_hi, hand.wrist_length, 1e-12) << aperture;
+    EXPECT_NEAR(x_lo, -hand.finger_length, 1e-12) << aperture;
+    EXPECT_FALSE(sweep.Captures());
+  }
 }
 
 TEST(ParseHand, BaseHandLoads) {
