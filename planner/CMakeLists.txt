@@ -15,6 +15,7 @@ add_library(pushgrasp_planner
   actions/internal/search_support.cpp
   actions/go_to.cpp
   actions/pick_up.cpp
+  actions/arm_volume.cpp
 )
 add_library(pushgrasp::planner ALIAS pushgrasp_planner)
 target_link_libraries(pushgrasp_planner

@@ -104,6 +104,7 @@ endif()
 pushgrasp_test(action_tests
   SOURCES unit/planner/actions/push_grasp_test.cpp unit/planner/actions/action_simulation_test.cpp
     unit/planner/actions/go_to_test.cpp unit/planner/actions/pick_up_test.cpp unit/planner/actions/sweep_test.cpp
+    unit/planner/actions/arm_volume_test.cpp
   LIBS pushgrasp::planner pushgrasp::planner_io
   ENV ${PUSHGRASP_ACTION_SIM_ENV})
 target_compile_definitions(action_tests PRIVATE
