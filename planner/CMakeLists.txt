@@ -16,6 +16,7 @@ add_library(pushgrasp_planner
   actions/go_to.cpp
   actions/pick_up.cpp
   actions/arm_volume.cpp
+  reconfigure.cpp
 )
 add_library(pushgrasp::planner ALIAS pushgrasp_planner)
 target_link_libraries(pushgrasp_planner

@@ -111,6 +111,14 @@ target_compile_definitions(action_tests PRIVATE
   PUSHGRASP_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
   PUSHGRASP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 
+# Reconfigure (Algorithm 1) on hand-made cases with known answers.
+pushgrasp_test(reconfigure_tests
+  SOURCES unit/planner/reconfigure_test.cpp
+  LIBS pushgrasp::planner pushgrasp::planner_io)
+target_compile_definitions(reconfigure_tests PRIVATE
+  PUSHGRASP_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+  PUSHGRASP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+
 # Scene cases with a known outcome, one folder each (tests/regression/README.md).
 add_subdirectory(regression)
 

@@ -1,0 +1,106 @@
+#include "planner/reconfigure.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include "planner/actions/scene_environment.hpp"
+#include "planner/actions/go_to.hpp"
+#include "planner/actions/verify.hpp"
+#include "planner/io/robot_file.hpp"
+#include "planner/io/scene_file.hpp"
+
+namespace pushgrasp::planner {
+namespace {
+
+const std::string kData = PUSHGRASP_SOURCE_DATA_DIR;
+const std::string kTestData = PUSHGRASP_TEST_DATA_DIR;
+
+ActionEnvironment Environment(const std::string& path) {
+  const Scene scene = LoadScene(path);
+  regions::CaptureLibrary::Options library;
+  library.cache_dir = std::filesystem::path();  // write nothing
+  library.read_only_dirs = {kData + "/captures"};
+  return MakeActionEnvironment(scene, LoadRobot(scene.robot->description), {},
+                               std::make_shared<regions::CaptureLibrary>(library));
+}
+
+std::string Describe(const Plan& plan) {
+  std::string text = ToString(plan.status) + " in " + std::to_string(plan.planning_time_s) + " s, " +
+                     std::to_string(plan.steps_tried) + " action searches";
+  for (const PlanStep& step : plan.steps) {
+    text += "\n  " + ToString(step.action.kind) + " " + step.action.object + " (depth " + std::to_string(step.depth) +
+            ", penetrates";
+    for (const std::string& name : step.clears) text += " " + name;
+    text += ")";
+  }
+  if (!plan.failure.empty()) text += "\n  failure: " + plan.failure;
+  return text;
+}
+
+// Nothing in the way: one planning step, the goal's push-grasp, which penetrates nothing; the
+// arm comes to it from home; both pass the action library's re-checks.
+TEST(ReconfigureTest, GraspsALoneCanInOneStep) {
+  ActionEnvironment env = Environment(kTestData + "/scenes/actions/lone_can.yaml");
+  const Plan plan = Reconfigure(env, "can");
+  ASSERT_EQ(plan.status, PlanStatus::kFound) << Describe(plan);
+  ASSERT_EQ(plan.steps.size(), 1u) << Describe(plan);
+  const PlanStep& step = plan.steps.front();
+  EXPECT_EQ(step.action.kind, ActionKind::kPushGrasp);
+  EXPECT_EQ(step.action.object, "can");
+  EXPECT_EQ(step.depth, 0);
+  EXPECT_TRUE(step.clears.empty());
+  EXPECT_FALSE(step.go_to) << "the last action needs no GoTo after it";
+  const Verification grasp = VerifyAction(env, step.action, step.goal, {});
+  for (const std::string& problem : grasp.problems) ADD_FAILURE() << "grasp: " << problem;
+  ASSERT_TRUE(plan.start);
+  EXPECT_EQ(plan.start->kind, ActionKind::kGoTo);
+  EXPECT_TRUE(plan.start->trajectory.back().q.isApprox(step.action.trajectory.front().q, 1e-9));
+  const Verification start = VerifyGoTo(env, *plan.start, AllOtherObjects(env, ""));
+  for (const std::string& problem : start.problems) ADD_FAILURE() << "start: " << problem;
+  EXPECT_GT(plan.time_by_action.at("push-grasp"), 0);
+  EXPECT_GT(plan.time_by_action.at("goto"), 0);
+}
+
+// A box right behind the can: the push-grasp that goes round it is found first (the action is
+// asked to avoid every other object before it may penetrate them), so nothing has to move.
+TEST(ReconfigureTest, GraspsACanBesideABoxWithoutMovingTheBox) {
+  ActionEnvironment env = Environment(kTestData + "/scenes/actions/can_box_behind.yaml");
+  const Plan plan = Reconfigure(env, "can");
+  ASSERT_EQ(plan.status, PlanStatus::kFound) << Describe(plan);
+  ASSERT_EQ(plan.steps.size(), 1u) << Describe(plan);
+  EXPECT_TRUE(plan.steps.front().action.penetrated.empty()) << Describe(plan);
+}
+
+// The pick-and-place baseline cannot grasp the can: U (sigma 2 cm) is wider than the direct-grasp
+// region. No plan, and the reason names the step and the action's refusal.
+TEST(ReconfigureTest, PickAndPlaceFindsNoCertainDirectGraspOfAnUncertainCan) {
+  ActionEnvironment env = Environment(kTestData + "/scenes/actions/lone_can.yaml");
+  ReconfigureOptions options;
+  options.planner = PlannerKind::kPickAndPlace;
+  const Plan plan = Reconfigure(env, "can", options);
+  EXPECT_EQ(plan.status, PlanStatus::kNoPlan) << Describe(plan);
+  EXPECT_TRUE(plan.steps.empty());
+  EXPECT_NE(plan.failure.find("could not grasp 'can'"), std::string::npos) << plan.failure;
+  EXPECT_NE(plan.failure.find("push-grasp: "), std::string::npos) << plan.failure;
+  EXPECT_EQ(plan.planner, PlannerKind::kPickAndPlace);
+}
+
+// A time limit already reached before the first action search: reported as such.
+TEST(ReconfigureTest, ReportsTheTimeLimit) {
+  ActionEnvironment env = Environment(kTestData + "/scenes/actions/lone_can.yaml");
+  ReconfigureOptions options;
+  options.time_limit_s = 1e-9;
+  const Plan plan = Reconfigure(env, "can", options);
+  EXPECT_EQ(plan.status, PlanStatus::kTimeLimit) << Describe(plan);
+  EXPECT_NE(plan.failure.find("time limit"), std::string::npos) << plan.failure;
+  EXPECT_EQ(plan.steps_tried, 0);
+  EXPECT_THROW(Reconfigure(env, "no_such_object"), std::invalid_argument);
+  options.time_limit_s = 0;
+  EXPECT_THROW(Reconfigure(env, "can", options), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace pushgrasp::planner
