@@ -9,6 +9,7 @@
 
 #include <Eigen/Geometry>
 #include <map>
+#include <algorithm>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -39,7 +40,9 @@ struct ActionOptions {
   double back_off_margin = 0.002;  ///< m between the hand and Volume(o, U) at the push's start
   double approach_distance = 0.05; ///< m the hand travels along v before the push starts
   double lift_height = 0.05;       ///< m the grasped object is lifted after a push-grasp
-  double retreat_distance = 0.05;  ///< m the hand backs off along -v after a sweep
+  /// m the hand backs off along -v after a sweep or a placement, at least; a placement backs off
+  /// until the fingertips are past the object (RetreatClearingTheObject).
+  double retreat_distance = 0.05;
   double nu_step = 0.02;           ///< m of travel between the sampled regions of nu
   double sweep_step = 0.01;        ///< m between the sweep distances tried
   double speed_fraction = 0.5;     ///< of the joints' velocity limits, for tau's times
@@ -151,6 +154,13 @@ Eigen::Isometry3d ToolPoseOfHand(const geometry::Pose2<frames::World, frames::Ha
 /// The hand frame whose push direction (+y) points at `direction` (rad, world) with its origin
 /// at `origin`.
 geometry::Pose2<frames::World, frames::Hand> HandFrame(const geometry::Vec2& origin, double direction);
+
+/// How far a PickUp's hand backs off from the object it let go: retreat_distance, and at least
+/// the finger length and 2 cm, so that the open fingers no longer reach along the object's sides
+/// (the next GoTo starts there, clear of it).
+inline double RetreatClearingTheObject(const ActionEnvironment& env) {
+  return std::max(env.options().retreat_distance, env.hand().finger_length + 0.02);
+}
 
 /// The area Volume(o, R) covers (an outer bound of the union of the footprints of R's poses).
 /// Footprints move rigidly with their poses, so the area of X R is X applied to R's: a search may

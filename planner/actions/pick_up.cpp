@@ -198,7 +198,7 @@ ActionResult SearchPickUp(const ActionEnvironment& env, const std::string& objec
     start = Clock::now();
     const HandPath path = PlanHandPath(env, ToolPoseOfHand(candidate.X_WH, z_pre, roll),
                                        {{"place", -Eigen::Vector3d::UnitZ(), options.lift_height},
-                                        {"retreat", -v, options.retreat_distance}},
+                                        {"retreat", -v, RetreatClearingTheObject(env)}},
                                        q_lift);
     result.times.ik_ms += MsSince(start);
     if (!path.Succeeded()) {

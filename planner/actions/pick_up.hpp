@@ -19,7 +19,7 @@
 ///     above the grasp's height over the support, the grasp's roll, seeded by the lifted
 ///     configuration), then straight paths "place" (down by lift_height: the object's base ends
 ///     kPlaceClearance above the support, from where it is let go) and "retreat" (along -v by
-///     retreat_distance, the hand open): the place stage carrying the object (GoToWorld), the
+///     RetreatClearingTheObject, the hand open): the place stage carrying the object (GoToWorld), the
 ///     retreat without it (ActionWorld), both clear of the static scene and avoidVol;
 ///  5. GoTo from the lifted configuration to the pre-place configuration, carrying the object;
 ///     up to `max_transits` candidates get this far (and up to `max_ik` to step 4) before the

@@ -184,6 +184,7 @@ ActionResult Sweep(const ActionEnvironment& env, const std::string& object_name,
       ArmPath arm = PlanArmPath(env, world, X_WH_approach, pushing_z,
                                 {{"approach", v, options.approach_distance},
                                  {"sweep", v, distance},
+                                 {"retreat", -v, options.retreat_distance},
                                  {"lift", Eigen::Vector3d::UnitZ(), options.lift_height}},
                                 result.times);
       const HandPath& path = arm.path;

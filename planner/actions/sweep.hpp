@@ -17,8 +17,9 @@
 ///     (SweepCapture::UncertaintyDuring) is inside G. nu's touched part is the same band in the
 ///     moving sweep frame at every travel, so its footprints (SweepCapture::TouchedFootprintOuter,
 ///     kept for boxes) are moved, not rebuilt, for each goal test and each sample of nu;
-///  5. the arm (approach, sweep, lift) clear of the static scene, the hand's profile swept over
-///     the approach and the sweep, and Volume(o, nu) against avoidVol.
+///  5. the arm (approach, sweep, retreat by retreat_distance, lift) clear of the static scene,
+///     the hand's profile swept over the approach and the sweep (the retreat goes back over the
+///     sweep), and Volume(o, nu) against avoidVol.
 
 #include <string>
 

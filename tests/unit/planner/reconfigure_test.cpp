@@ -8,6 +8,7 @@
 
 #include "planner/actions/scene_environment.hpp"
 #include "planner/actions/go_to.hpp"
+#include "planner/actions/pick_up.hpp"
 #include "planner/actions/verify.hpp"
 #include "planner/io/robot_file.hpp"
 #include "planner/io/scene_file.hpp"
@@ -37,6 +38,7 @@ std::string Describe(const Plan& plan) {
     text += ")";
   }
   if (!plan.failure.empty()) text += "\n  failure: " + plan.failure;
+  for (const auto& [kind, seconds] : plan.time_by_action) text += "\n  " + kind + ": " + std::to_string(seconds) + " s";
   return text;
 }
 
@@ -100,6 +102,54 @@ TEST(ReconfigureTest, ReportsTheTimeLimit) {
   EXPECT_THROW(Reconfigure(env, "no_such_object"), std::invalid_argument);
   options.time_limit_s = 0;
   EXPECT_THROW(Reconfigure(env, "can", options), std::invalid_argument);
+}
+
+// One object in the way: the goal can sits in a pocket of fixed boxes open towards the robot,
+// and a second can stands in its mouth. Every push-grasp of the goal goes through the second can,
+// so the plan picks it up and puts it out of the way first: two steps, in execution order the
+// deeper one first, each passing the action library's re-check against what it had to avoid.
+// (PickUp only: sweeping the can out of the pocket fails, the arm meets the table, and takes
+// 40 s of the search.)
+TEST(ReconfigureTest, MovesTheCanInTheWayFirst) {
+  ActionEnvironment env = Environment(kTestData + "/scenes/reconfigure/can_behind_can.yaml");
+  ReconfigureOptions options;
+  options.order = {ActionKind::kPickUp};
+  options.time_limit_s = 300;
+  const Plan plan = Reconfigure(env, "can", options);
+  ASSERT_EQ(plan.status, PlanStatus::kFound) << Describe(plan);
+  ASSERT_EQ(plan.steps.size(), 2u) << Describe(plan);
+  const PlanStep& first = plan.steps[0];
+  const PlanStep& last = plan.steps[1];
+  EXPECT_EQ(first.action.kind, ActionKind::kPickUp);
+  EXPECT_EQ(first.action.object, "blocker");
+  EXPECT_EQ(first.depth, 1);
+  EXPECT_EQ(last.action.kind, ActionKind::kPushGrasp);
+  EXPECT_EQ(last.action.object, "can");
+  EXPECT_EQ(last.depth, 0);
+  // The grasp penetrates the blocker, which is what the first step moves; the first step itself
+  // moves nothing else, and avoids the can (moved later in execution).
+  EXPECT_EQ(last.clears, std::vector<std::string>{"blocker"});
+  EXPECT_TRUE(first.clears.empty());
+  EXPECT_EQ(first.avoided, std::vector<std::string>{"can"});
+  // Monotone: each object is acted on once.
+  EXPECT_NE(first.action.object, last.action.object);
+  // The GoTo after the first step ends where the grasp starts; the plan starts at home.
+  ASSERT_TRUE(first.go_to);
+  EXPECT_TRUE(first.go_to->trajectory.back().q.isApprox(last.action.trajectory.front().q, 1e-9));
+  EXPECT_FALSE(last.go_to);
+  ASSERT_TRUE(plan.start);
+  EXPECT_TRUE(plan.start->trajectory.back().q.isApprox(first.action.trajectory.front().q, 1e-9));
+  // The blocker's placement is out of the grasp's way: G of its step excludes the NGR, which
+  // holds Volume(robot, tau) and Volume(can, nu) of the grasp.
+  EXPECT_FALSE(first.goal.ngr.IsEmpty());
+  std::vector<regions::WorkspaceVolume> avoided = {env.UncertaintyVolumeOf(env.Object("can"))};
+  for (const ObjectState& object : env.objects())
+    if (!object.movable) avoided.push_back(env.UncertaintyVolumeOf(object));
+  const Verification pickup =
+      VerifyPickUp(env, first.action, first.goal, regions::WorkspaceVolume::UnionOf(avoided));
+  for (const std::string& problem : pickup.problems) ADD_FAILURE() << "pickup: " << problem;
+  const Verification grasp = VerifyAction(env, last.action, last.goal, {});
+  for (const std::string& problem : grasp.problems) ADD_FAILURE() << "grasp: " << problem;
 }
 
 }  // namespace
