@@ -12,6 +12,7 @@
 #include "planner/actions/verify.hpp"
 #include "planner/io/robot_file.hpp"
 #include "planner/io/scene_file.hpp"
+#include "support/action_environment.hpp"
 
 namespace pushgrasp::planner {
 namespace {
@@ -19,14 +20,7 @@ namespace {
 const std::string kData = PUSHGRASP_SOURCE_DATA_DIR;
 const std::string kTestData = PUSHGRASP_TEST_DATA_DIR;
 
-ActionEnvironment Environment(const std::string& path) {
-  const Scene scene = LoadScene(path);
-  regions::CaptureLibrary::Options library;
-  library.cache_dir = std::filesystem::path();  // write nothing
-  library.read_only_dirs = {kData + "/captures"};
-  return MakeActionEnvironment(scene, LoadRobot(scene.robot->description), {},
-                               std::make_shared<regions::CaptureLibrary>(library));
-}
+ActionEnvironment Environment(const std::string& path) { return testing::EnvironmentWithShippedCaptures(path, kData); }
 
 std::string Describe(const Plan& plan) {
   std::string text = ToString(plan.status) + " in " + std::to_string(plan.planning_time_s) + " s, " +

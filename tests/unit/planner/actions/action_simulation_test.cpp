@@ -32,6 +32,7 @@
 #include "regions/mechanics/push_simulator.hpp"
 #include "regions/sweep_capture.hpp"
 #include "regions/uncertainty_region.hpp"
+#include "support/action_environment.hpp"
 #include "support/sampling.hpp"
 
 #include "planner/actions/sweep.hpp"
@@ -400,10 +401,7 @@ TEST_F(TabletopSimulationTest, SweepKeepsEveryStartInUInsideNu) { CheckSweep(); 
 // the parameter extremes, is touched within d, still pushed at its end, and inside nu along the
 // sweep and at its end: the box's band (poses on the front of the surface) holds them all.
 TEST(BoxSweepSimulationTest, SweepKeepsEveryStartInUInsideNu) {
-  regions::CaptureLibrary::Options library;
-  library.cache_dir = std::filesystem::path();  // write nothing
-  library.read_only_dirs = {kData + "/captures"};
-  const SceneCase c(kTestData + "/scenes/actions/sweep_box.yaml", std::make_shared<regions::CaptureLibrary>(library));
+  const SceneCase c(kTestData + "/scenes/actions/sweep_box.yaml", testing::ShippedCaptures(kData));
   GoalSpec goal = StableGoal(c.env);
   goal.ngr = regions::WorkspaceVolume::Prism(geometry::PolygonSet::Rectangle({-0.05, -0.4}, {0.05, 0.4}), 0.75, 1.2);
   const ActionResult sweep = Sweep(c.env, "cereal_box", goal, {});

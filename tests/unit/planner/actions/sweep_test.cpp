@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "planner/actions/scene_environment.hpp"
+#include "support/action_environment.hpp"
 #include "planner/actions/verify.hpp"
 #include "planner/io/robot_file.hpp"
 #include "planner/io/scene_file.hpp"
@@ -15,14 +16,7 @@ const std::string kData = PUSHGRASP_SOURCE_DATA_DIR;
 const std::string kTestData = PUSHGRASP_TEST_DATA_DIR;
 
 /// The environment with the shipped capture traces (the cereal box's sweep is shipped).
-ActionEnvironment Environment(const std::string& path) {
-  const Scene scene = LoadScene(path);
-  regions::CaptureLibrary::Options library;
-  library.cache_dir = std::filesystem::path();  // write nothing
-  library.read_only_dirs = {kData + "/captures"};
-  return MakeActionEnvironment(scene, LoadRobot(scene.robot->description), {},
-                               std::make_shared<regions::CaptureLibrary>(library));
-}
+ActionEnvironment Environment(const std::string& path) { return testing::EnvironmentWithShippedCaptures(path, kData); }
 
 /// Sweeps `object` of the scene at `path` out of a vertical strip over its spot, and checks the
 /// result: nu[last] inside G built whole, VerifyAction, nothing simulated for box traces.
