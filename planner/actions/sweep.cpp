@@ -133,7 +133,7 @@ ActionResult Sweep(const ActionEnvironment& env, const std::string& object_name,
   // orientation of the slice, and a footprint's depth below its centre varies across a slice by up
   // to the bounding radius times the slice's width: the surface starts that much further back
   // than Volume(o, U) needs (a sweep has no minimum distance, so this only costs travel).
-  const double slice_width = 2 * M_PI / regions::CaptureOptions{}.slices;
+  const double slice_width = 2 * M_PI / env.captures().options().capture.slices;  // the regions' own slicing
   const double slice_slack = object.shape.IsRotationallySymmetric() ? 0 : object.shape.BoundingRadius() * slice_width;
   for (const internal::Direction& direction : directions) {
     const double back_off = std::max(0.0, options.back_off_margin - direction.lowest) + slice_slack;
