@@ -11,7 +11,10 @@ add_library(pushgrasp_cli
   pushgrasp/robot_command.cpp
   pushgrasp/capture_cache.cpp
   pushgrasp/precompute_command.cpp
+  pushgrasp/action_output.cpp
   pushgrasp/grasp_command.cpp
+  pushgrasp/plan_command.cpp
+  pushgrasp/plan_output.cpp
 )
 target_link_libraries(pushgrasp_cli
   PUBLIC pushgrasp::planner pushgrasp::planner_io

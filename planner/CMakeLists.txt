@@ -32,6 +32,7 @@ add_library(pushgrasp_planner_io
   io/hand_file.cpp
   io/robot_file.cpp
   io/simulation_file.cpp
+  io/expectation_file.cpp
   actions/scene_environment.cpp
 )
 add_library(pushgrasp::planner_io ALIAS pushgrasp_planner_io)

@@ -48,6 +48,7 @@ namespace {
 struct SubPlan {
   std::vector<PlanStep> steps;
   Action start;
+  WorkspaceVolume start_avoid;
 };
 
 template <class T>
@@ -90,20 +91,27 @@ class Search {
       if (name != o) avoid_parts.push_back(env_.UncertaintyVolumeOf(env_.Object(name)));
     const WorkspaceVolume avoid_vol = WorkspaceVolume::UnionOf(avoid_parts);
     std::vector<std::string> refusals;
+    std::vector<Action> best_candidates;
     for (const ActionKind kind : ActionsFor(o)) {  // line 1
       if (TimedOut()) return std::nullopt;
       // Line 3. The action's own search returns its first valid candidate; asked first to avoid
       // every other object too, it returns one that penetrates nothing when there is one (the
       // paper orders candidates by the objects they penetrate), else it is asked as written.
+      Report(depth, kind, o, "avoiding every other object");
       ActionResult result = Run(kind, o, goal, avoid_vol.Union(Others(o, avoid)));
-      if (!result.Succeeded() && !TimedOut()) result = Run(kind, o, goal, avoid_vol);
+      if (!result.Succeeded() && !TimedOut()) {
+        Report(depth, kind, o, "allowed to penetrate the objects not yet planned");
+        result = Run(kind, o, goal, avoid_vol);
+      }
       if (!result.Succeeded()) {
         refusals.push_back(Name(kind) + ": " + ToString(result.status) + ": " + result.reason);
+        if (result.best_candidate) best_candidates.push_back(std::move(*result.best_candidate));
         continue;  // line 5
       }
       const Action& action = *result.action;
       // Line 7: to the start of the action after this one in execution.
       std::optional<Action> go_to;
+      WorkspaceVolume go_to_avoid;
       if (next_start) {
         const WorkspaceVolume left = avoid_vol.Union(NuLastVolume(object, action));
         const ActionResult transit = RunGoTo(action.trajectory.back().q, *next_start, left);
@@ -112,9 +120,8 @@ class Search {
           continue;  // line 9
         }
         go_to = *transit.action;
+        go_to_avoid = left;
       }
-      // Line 10: vol = Volume(robot, tau) + Volume(o, nu).
-      const WorkspaceVolume vol = ArmVolume(action, go_to).Union(NuVolume(object, action));
       // Line 11: what the action and its GoTo penetrate, exactly (the file comment).
       std::vector<std::string> move_next = move;
       const auto add = [&](const std::vector<std::string>& names) {
@@ -123,18 +130,21 @@ class Search {
       };
       add(action.penetrated);
       if (go_to) add(go_to->penetrated);
-      PlanStep step{action, go_to, depth, goal, avoid, {}};
+      PlanStep step{action, go_to, depth, goal, avoid, {}, avoid_vol, go_to_avoid};
       for (const std::string& name : move_next)
         if (!Contains(move, name)) step.clears.push_back(name);
       if (move_next.empty()) {
         // Line 13: the first action in execution; the arm comes to it from home.
-        const ActionResult from_home = RunGoTo(env_.HomeConfiguration(), action.trajectory.front().q, AllObjects());
+        WorkspaceVolume all_objects = AllObjects();
+        const ActionResult from_home = RunGoTo(env_.HomeConfiguration(), action.trajectory.front().q, all_objects);
         if (!from_home.Succeeded()) {
           refusals.push_back(Name(kind) + " found, but no GoTo from home to its start: " + from_home.reason);
           continue;
         }
-        return SubPlan{{std::move(step)}, *from_home.action};
+        return SubPlan{{std::move(step)}, *from_home.action, std::move(all_objects)};
       }
+      // Line 10: vol = Volume(robot, tau) + Volume(o, nu), needed from here on only.
+      const WorkspaceVolume vol = ArmVolume(action, go_to).Union(NuVolume(object, action));
       // Lines 15-16.
       const WorkspaceVolume ngr_next = ngr.Union(vol);
       std::vector<std::string> avoid_next = avoid;
@@ -164,6 +174,7 @@ class Search {
                                                  : "could not move " + Quoted(o) + " out of the way of " + why +
                                                        " (planning step " + std::to_string(depth) + ")";
       failure_ = what + ": " + (refusals.empty() ? "no action applies" : Join(refusals, "; "));
+      failed_step_ = FailedStep{o, depth, goal, avoid_vol, std::move(best_candidates)};
     }
     return std::nullopt;
   }
@@ -174,6 +185,7 @@ class Search {
   }
   bool timed_out() const { return timed_out_; }
   const std::string& failure() const { return failure_; }
+  const std::optional<FailedStep>& failed_step() const { return failed_step_; }
 
  private:
   static std::string Name(ActionKind kind) { return ToString(kind); }
@@ -194,6 +206,11 @@ class Search {
       if (!Contains(kinds, kind)) kinds.push_back(kind);
     }
     return kinds;
+  }
+
+  void Report(int depth, ActionKind kind, const std::string& o, const std::string& how) const {
+    if (options_.progress)
+      options_.progress("planning step " + std::to_string(depth) + ": " + Name(kind) + " of " + Quoted(o) + ", " + how);
   }
 
   ActionResult Run(ActionKind kind, const std::string& o, const GoalSpec& goal, const WorkspaceVolume& avoid) {
@@ -298,6 +315,7 @@ class Search {
   std::vector<std::string> fixed_;
   int deepest_ = -1;
   std::string failure_;
+  std::optional<FailedStep> failed_step_;
   bool timed_out_ = false;
   int motion_plans_ = 0;
 };
@@ -322,6 +340,7 @@ Plan Reconfigure(ActionEnvironment& env, const std::string& goal_object, const R
     plan.status = PlanStatus::kFound;
     plan.steps = std::move(found->steps);
     plan.start = std::move(found->start);
+    plan.start_avoid = std::move(found->start_avoid);
   } else if (search.timed_out()) {
     plan.status = PlanStatus::kTimeLimit;
     plan.failure = "the time limit of " + std::to_string(options.time_limit_s) + " s was reached" +
@@ -330,6 +349,7 @@ Plan Reconfigure(ActionEnvironment& env, const std::string& goal_object, const R
     plan.status = PlanStatus::kNoPlan;
     plan.failure = search.failure();
   }
+  if (!found) plan.failed_step = search.failed_step();
   plan.planning_time_s = std::chrono::duration<double>(Clock::now() - start).count();
   return plan;
 }

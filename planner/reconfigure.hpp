@@ -32,6 +32,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>
@@ -56,6 +57,9 @@ struct ReconfigureOptions {
   std::vector<ActionKind> order = {ActionKind::kPushGrasp, ActionKind::kSweep, ActionKind::kPickUp};
   double time_limit_s = 60;  ///< wall time, checked before every action search
   std::uint64_t seed = 1;    ///< for every random choice (GoTo's motion planner)
+  /// Called before every action search with what it is about to search (e.g. "planning step 1:
+  /// sweep of 'box'"); empty: silent.
+  std::function<void(const std::string&)> progress;
   /// Throws std::invalid_argument naming the field.
   void Validate() const;
 };
@@ -74,18 +78,37 @@ struct PlanStep {
   std::vector<std::string> avoided;  ///< the objects avoided (moved later in execution)
   /// The objects the step's volumes penetrated: moved out of its way earlier in execution.
   std::vector<std::string> clears;
+  /// avoidVol as the step's line 2 built it: Volume(i, U(i)) of `avoided` and of the fixed
+  /// objects. The action and its GoTo are free of it (the action may have been asked with more).
+  regions::WorkspaceVolume avoid_volume;
+  /// What the GoTo avoided: avoid_volume and Volume(o, nu[last]), the object where the action
+  /// leaves it.
+  regions::WorkspaceVolume go_to_avoid;
+};
+
+/// The deepest planning step that failed, for pictures of why there is no plan.
+struct FailedStep {
+  std::string object;
+  int depth = 0;
+  GoalSpec goal;                         ///< the G the object could not be moved into
+  regions::WorkspaceVolume avoid_volume; ///< avoidVol of the step
+  /// Each refusing action's best candidate (the one that got furthest), where it had one.
+  std::vector<Action> best_candidates;
 };
 
 struct Plan {
   PlanStatus status = PlanStatus::kNoPlan;
   PlannerKind planner = PlannerKind::kPushing;
   std::uint64_t seed = 1;
-  /// The GoTo from the arm's home configuration to the first action (when found).
+  /// The GoTo from the arm's home configuration to the first action (when found), which avoids
+  /// start_avoid: every object's Volume(i, U(i)).
   std::optional<Action> start;
+  regions::WorkspaceVolume start_avoid;
   std::vector<PlanStep> steps;  ///< execution order
   /// Without a plan: the deepest planning step that failed, which object could not be moved out
   /// of which step's way, and why each action refused.
   std::string failure;
+  std::optional<FailedStep> failed_step;  ///< set with `failure`
   double planning_time_s = 0;
   /// Seconds spent in each action's searches ("push-grasp", "sweep", "pickup", "goto").
   std::map<std::string, double> time_by_action;

@@ -85,10 +85,11 @@ target_compile_definitions(robot_property_tests PRIVATE PUSHGRASP_SOURCE_DATA_DI
 # live in tests/data; the data dir is also compiled in for runs outside ctest.
 pushgrasp_test(planner_unit_tests
   SOURCES unit/planner/io/scene_file_test.cpp unit/planner/io/hand_file_test.cpp unit/planner/region_report_test.cpp
+          unit/planner/io/expectation_file_test.cpp
           unit/planner/io/simulation_file_test.cpp unit/planner/io/robot_file_test.cpp unit/planner/collision_scene_test.cpp
           unit/planner/object_properties_test.cpp unit/apps/cli_test.cpp unit/apps/simulate_command_test.cpp
           unit/apps/capture_command_test.cpp unit/apps/robot_command_test.cpp unit/apps/output_test.cpp
-          unit/apps/precompute_command_test.cpp unit/apps/grasp_command_test.cpp
+          unit/apps/precompute_command_test.cpp unit/apps/grasp_command_test.cpp unit/apps/plan_command_test.cpp
   LIBS pushgrasp::planner pushgrasp::planner_io pushgrasp_cli nlohmann_json::nlohmann_json)
 target_compile_definitions(planner_unit_tests PRIVATE
   PUSHGRASP_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data"

@@ -10,6 +10,7 @@
 #include "apps/pushgrasp/capture_command.hpp"
 #include "apps/pushgrasp/grasp_command.hpp"
 #include "apps/pushgrasp/output.hpp"
+#include "apps/pushgrasp/plan_command.hpp"
 #include "apps/pushgrasp/precompute_command.hpp"
 #include "apps/pushgrasp/regions_command.hpp"
 #include "apps/pushgrasp/robot_command.hpp"
@@ -30,6 +31,7 @@ constexpr AddCommand kCommands[] = {
     AddRobotCommand,
     AddPrecomputeCommand,
     AddGraspCommand,
+    AddPlanCommand,
 };
 
 /// Prints a command-line or output problem the way file diagnostics are printed.

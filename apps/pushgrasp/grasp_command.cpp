@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "apps/pushgrasp/action_output.hpp"
 #include "apps/pushgrasp/arguments.hpp"
 #include "apps/pushgrasp/cli.hpp"
 #include "apps/pushgrasp/drawing.hpp"
@@ -32,60 +33,12 @@ using geometry::Vec2;
 using planner::Action;
 using planner::ActionEnvironment;
 using planner::ActionResult;
-using HandPose = geometry::Pose2<geometry::frames::World, geometry::frames::Hand>;
 using Clock = std::chrono::steady_clock;
 
 constexpr double kPictureWidthPx = 900.0;
 constexpr double kPictureMargin = 0.05;
 double MsSince(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
-
-double Degrees(double radians) { return radians * 180 / M_PI; }
-
-/// The hand frame at capture: the push's start moved by d along the push direction (+y).
-HandPose HandAtCapture(const planner::PushChoice& push) {
-  return push.hand_start * geometry::Pose2<geometry::frames::Hand, geometry::frames::Hand>{0, push.distance, 0};
-}
-
-/// `set` (hand frame) drawn in the world at X_WH: its double vertices mapped one by one.
-std::vector<geometry::PolygonWithHoles2d> InWorld(const PolygonSet& set, const HandPose& X_WH) {
-  std::vector<geometry::PolygonWithHoles2d> polygons = set.ToDoubles();
-  for (geometry::PolygonWithHoles2d& polygon : polygons) {
-    for (Vec2& p : polygon.outer) p = X_WH * p;
-    for (geometry::Ring2d& hole : polygon.holes)
-      for (Vec2& p : hole) p = X_WH * p;
-  }
-  return polygons;
-}
-
-/// The region that decided the grasp, in the world: C(a, d) (push-grasps) or the direct-grasp
-/// region (direct grasps), moved from the hand frame to the push's start. Inner bounds.
-regions::InnerRegion<geometry::frames::World> CaptureRegionInWorld(const ActionEnvironment& env, const Action& action,
-                                                                   bool direct) {
-  const planner::ObjectState& object = env.Object(action.object);
-  const planner::PushChoice& push = *action.push;
-  const regions::InnerRegion<geometry::frames::Hand> in_hand =
-      direct ? regions::DirectGraspRegionInner(object.shape, env.hand(), push.aperture)
-             : env.PushGraspCaptureOf(object, push.aperture).Region(push.distance).region;
-  return in_hand.ChangedFrame(push.hand_start);
-}
-
-/// The arm's swept footprint over tau (robot::SweptVolumeOuter at the planner's check resolution,
-/// ActionOptions::max_check_motion, one band over the whole workspace height, seen from above):
-/// an outer bound. About 0.5 s for the tabletop's push-grasp (0.3 s at twice the step).
-PolygonSet SweptFootprint(const ActionEnvironment& env, const Action& action) {
-  std::vector<Eigen::VectorXd> waypoints;
-  for (const planner::TimedConfiguration& c : action.trajectory) waypoints.push_back(c.q);
-  if (waypoints.empty()) return PolygonSet();
-  const double base_z = env.arm().base().translation().z();
-  double low = base_z;
-  for (const regions::SupportSurface& support : env.supports()) low = std::min(low, support.z);
-  std::vector<PolygonSet> areas;
-  for (robot::VolumeSlab& slab : robot::SweptVolumeOuter(env.arm(), waypoints, env.options().max_check_motion,
-                                                          {low - 2.0, base_z + 3.0}))
-    areas.push_back(std::move(slab.area));
-  return PolygonSet::UnionOf(areas);
 }
 
 /// Everything one run computed, for the summary, the JSON and the picture.
@@ -107,71 +60,16 @@ struct GraspRun {
 
 // ---- JSON ----
 
-Json PoseJson(const HandPose& X_WH) { return {{"x", X_WH.x}, {"y", X_WH.y}, {"theta", X_WH.theta}}; }
-
-Json ActionJson(const GraspRun& run, const Action& action) {
-  const ActionEnvironment& env = *run.env;
-  Json json = {{"kind", run.direct ? "direct-grasp" : planner::ToString(action.kind)}, {"object", action.object}};
-  if (action.push) {
-    const planner::PushChoice& p = *action.push;
-    json["push"] = {{"direction_rad", p.direction},
-                    {"direction_deg", Degrees(p.direction)},
-                    {"aperture_m", p.aperture},
-                    {"lateral_offset_m", p.lateral_offset},
-                    {"back_off_m", p.back_off},
-                    {"distance_m", p.distance},
-                    {"hand_start", PoseJson(p.hand_start)},
-                    {"hand_at_capture", PoseJson(HandAtCapture(p))},
-                    {"pushing_height_m", env.PushingHeight(env.Object(action.object).support)},
-                    {"hand_profile",  // PushGraspProfileOuter in the hand frame (+y the push direction)
-                     {{"bound", "outer"},
-                      {"polygons", PolygonsJson(planner::PushGraspProfileOuter(env.hand(), p.aperture))}}}};
-  }
-  const std::vector<std::string>& names = env.arm().chain().JointNames();
-  Json waypoints = Json::array();
-  for (const planner::TimedConfiguration& c : action.trajectory) {
-    waypoints.push_back({{"time", c.time}, {"q", std::vector<double>(c.q.data(), c.q.data() + c.q.size())}});
-  }
-  json["trajectory"] = {{"joint_names", names},
-                        {"waypoints", action.trajectory.size()},
-                        {"duration_s", action.trajectory.empty() ? 0.0 : action.trajectory.back().time},
-                        {"configurations", std::move(waypoints)}};
-  Json stages = Json::array();
-  for (const planner::TrajectoryStage& s : action.stages) {
-    stages.push_back({{"name", s.name}, {"first", s.first}, {"last", s.last}});
-  }
-  json["stages"] = std::move(stages);
-  Json nu = Json::array();
-  for (const auto& sample : action.nu) nu.push_back({{"travel_m", sample.travel}, {"region", RegionJson(sample.region)}});
-  json["nu"] = std::move(nu);
-  json["penetrated"] = action.penetrated;
-  return json;
-}
-
 Json GraspJson(const GraspRun& run) {
   const ActionEnvironment& env = *run.env;
   const ActionResult& r = run.result;
   Json objects = Json::array();
-  for (const planner::ObjectState& o : env.objects()) {
-    Json bands = Json::array();
-    for (const regions::HeightBand& band : env.UncertaintyVolumeOf(o).bands()) {
-      bands.push_back({{"z", {band.z0, band.z1}}, {"polygons", PolygonsJson(band.area)}});
-    }
-    objects.push_back({{"name", o.name},
-                       {"shape", o.shape.Describe()},
-                       {"estimate", {o.estimate.x(), o.estimate.y()}},
-                       {"movable", o.movable},
-                       {"uncertainty", RegionJson(o.uncertainty)},
-                       {"volume", {{"bound", "outer"}, {"bands", std::move(bands)}}}});
-  }
+  for (const planner::ObjectState& o : env.objects()) objects.push_back(ObjectJson(env, o));
   Json avoid = Json::array();
   for (const planner::ObjectState& o : env.objects())
     if (o.name != run.object) avoid.push_back(o.name);
-  Json supports = Json::array();
-  for (const regions::SupportSurface& s : env.supports()) {
-    supports.push_back({{"z", s.z}, {"polygons", PolygonsJson(s.area)}});
-  }
   const planner::StageTimes& t = r.times;
+  const std::string kind = run.direct ? "direct-grasp" : "push-grasp";
   Json json = {
       {"scene", run.scene.name},
       {"file", run.scene.file},
@@ -194,16 +92,16 @@ Json GraspJson(const GraspRun& run) {
         {"verify", run.verify_ms}}},
       {"times_note", "ik includes the arm's collision checks of its paths, which collision_checks counts too"},
       {"candidates_tried", t.candidates},
-      {"action", r.action ? ActionJson(run, *r.action) : Json(nullptr)},
+      {"action", r.action ? ActionJson(env, *r.action, kind) : Json(nullptr)},
       // Only for a failure: on success the search may have kept an earlier candidate, which says nothing.
-      {"best_candidate", !r.Succeeded() && r.best_candidate ? ActionJson(run, *r.best_candidate) : Json(nullptr)},
+      {"best_candidate", !r.Succeeded() && r.best_candidate ? ActionJson(env, *r.best_candidate, kind) : Json(nullptr)},
       {"capture_region",
        run.capture_world ? Json{{"of", r.Succeeded() ? "action" : "best_candidate"},
                                 {"what", run.direct ? "the direct-grasp region at the hand's start (world)"
                                                     : "C(a, d) at the hand's start (world)"},
                                 {"region", RegionJson(*run.capture_world)}}
                          : Json(nullptr)},
-      {"supports", std::move(supports)},
+      {"supports", SupportsJson(env)},
       {"objects", std::move(objects)},
   };
   return json;
@@ -214,8 +112,6 @@ Json GraspJson(const GraspRun& run) {
 geometry::SvgDocument DrawGrasp(const GraspRun& run) {
   const ActionEnvironment& env = *run.env;
   geometry::SvgDocument svg(kPictureWidthPx, kPictureMargin);
-  const SvgStyle support = Style("#f2efe6", 1.0, "#8c7b5a", 1.0);
-  const SvgStyle obstacle = Style("#969696", 0.8, "#404040", 1.0);
   const SvgStyle volume = Style("#bdbdbd", 0.35, "#969696", 0.8);
   const SvgStyle other = Style("#bdbdbd", 0.9, "#525252", 1.0);
   const SvgStyle penetrated = Style("#d62728", 0.45, "#7f0000", 1.4);
@@ -226,14 +122,8 @@ geometry::SvgDocument DrawGrasp(const GraspRun& run) {
   const SvgStyle nu_last = Style("#9467bd", 0.6, "#3f007d", 2.5);
   const SvgStyle hand_start = Style("#d9d9d9", 0.9, "#333333", 1.2);
   const SvgStyle hand_capture = Style("none", 1.0, "#333333", 1.2, "5 3");
-  const SvgStyle arrow = Style("none", 1.0, "#333333", 1.6);
 
-  for (const regions::SupportSurface& s : env.supports()) svg.AddPolygons(s.area.ToDoubles(), support);
-  for (const planner::SceneObstacle& o : run.scene.obstacles) {
-    std::vector<Vec2> projected;
-    for (const geometry::Vec3& v : o.mesh.vertices) projected.push_back(v.head<2>());
-    svg.AddPolygons(PolygonSet::ConvexHullOf(projected).ToDoubles(), obstacle);
-  }
+  DrawSupportsAndObstacles(env, run.scene, svg);
   const Action* action = run.drawn;
   if (action) svg.AddPolygons(run.footprint.ToDoubles(), footprint);
   for (const planner::ObjectState& o : env.objects()) {
@@ -257,24 +147,10 @@ geometry::SvgDocument DrawGrasp(const GraspRun& run) {
       svg.AddPolygons(action->nu[k].region.Untyped().Projection().ToDoubles(), last ? nu_last : nu);
     }
   }
-  const planner::SceneObject& scene_object = *std::find_if(
-      run.scene.objects.begin(), run.scene.objects.end(), [&](const planner::SceneObject& o) { return o.name == run.object; });
+  const planner::SceneObject& scene_object = SceneObjectNamed(run.scene, run.object);
   DrawObject(scene_object.shape, scene_object.estimate.x, scene_object.estimate.y, scene_object.estimate.theta,
              Style("none", 1.0, "#a05000", 1.2), svg);
-  if (action && action->push) {
-    const planner::PushChoice& p = *action->push;
-    const PolygonSet profile = planner::PushGraspProfileOuter(env.hand(), p.aperture);
-    svg.AddPolygons(InWorld(profile, p.hand_start), hand_start);
-    if (p.distance > 0) {
-      svg.AddPolygons(InWorld(profile, HandAtCapture(p)), hand_capture);
-      const Vec2 from = p.hand_start.Translation(), to = HandAtCapture(p).Translation();
-      svg.AddPolyline({from, to}, arrow, false);
-      const Vec2 v(std::cos(p.direction), std::sin(p.direction)), n(-v.y(), v.x());
-      const double head = 0.012;
-      svg.AddPolygons({{{to, to - head * v + 0.4 * head * n, to - head * v - 0.4 * head * n}, {}}},
-                      Style("#333333", 1.0, "#333333", 1.0));
-    }
-  }
+  if (action && action->push) DrawHandMotion(env, *action->push, hand_start, hand_capture, svg);
 
   const bool found = run.result.Succeeded();
   const std::string what = run.direct ? "direct grasp" : "push-grasp";

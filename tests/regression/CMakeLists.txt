@@ -1,15 +1,22 @@
-# Scene cases with a known outcome (README.md): one folder per case, listed here by name.
-set(PUSHGRASP_REGRESSION_CASES
-)
-
-foreach(case IN LISTS PUSHGRASP_REGRESSION_CASES)
-  foreach(file scene.yaml expected.yaml)
-    if(NOT EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${case}/${file}")
-      message(FATAL_ERROR "tests/regression/${case}: ${file} is missing (see tests/regression/README.md)")
+# Scene cases with a known outcome (README.md): one folder per case holding expected.yaml, and
+# the scene either beside it (scene.yaml) or named here (a scene of data/scenes the README uses).
+# Each case runs as ctest `regression.<name>`: `pushgrasp plan SCENE --expect expected.yaml`,
+# with its files written to the build tree.
+function(pushgrasp_regression_case name)
+  cmake_parse_arguments(CASE "" "SCENE" "" ${ARGN})
+  set(folder "${CMAKE_CURRENT_SOURCE_DIR}/${name}")
+  set(scene "${folder}/scene.yaml")
+  if(CASE_SCENE)
+    set(scene "${PROJECT_SOURCE_DIR}/${CASE_SCENE}")
+  endif()
+  foreach(file "${scene}" "${folder}/expected.yaml")
+    if(NOT EXISTS "${file}")
+      message(FATAL_ERROR "tests/regression/${name}: ${file} is missing (see tests/regression/README.md)")
     endif()
   endforeach()
-  add_test(NAME regression.${case}
-    COMMAND pushgrasp plan "${CMAKE_CURRENT_SOURCE_DIR}/${case}/scene.yaml"
-            --expect "${CMAKE_CURRENT_SOURCE_DIR}/${case}/expected.yaml")
-  set_tests_properties(regression.${case} PROPERTIES ENVIRONMENT "PUSHGRASP_DATA_DIR=${PROJECT_SOURCE_DIR}/data")
-endforeach()
+  add_test(NAME regression.${name}
+    COMMAND pushgrasp plan "${scene}" --expect "${folder}/expected.yaml"
+            --out "${CMAKE_CURRENT_BINARY_DIR}/${name}")
+endfunction()
+
+# (the cases follow with the scenes)

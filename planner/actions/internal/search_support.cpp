@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
 #include "regions/volume.hpp"
 
@@ -40,6 +41,9 @@ int Progress(ActionStatus status) {
 }  // namespace
 
 void FailureLog::Failed(ActionStatus status, std::string reason) {
+  // For people debugging a scene: every refused candidate, when PUSHGRASP_TRACE_CANDIDATES is set.
+  static const bool trace = std::getenv("PUSHGRASP_TRACE_CANDIDATES") != nullptr;
+  if (trace) std::fprintf(stderr, "refused: %s: %s\n", ToString(status).c_str(), reason.c_str());
   if (Progress(status) > Progress(status_)) {
     status_ = status;
     reason_ = std::move(reason);

@@ -160,7 +160,7 @@ TEST_F(CliTest, SyntaxErrorAndMissingFileReturn2) {
 TEST_F(CliTest, BadArgumentsReturn2) {
   const std::vector<std::vector<std::string>> bad = {
       {},                                                         // no subcommand
-      {"plan", DefaultScene()},                                   // unknown subcommand
+      {"execute", DefaultScene()},                                // unknown subcommand
       {"regions"},                                                // no scene
       {"regions", DefaultScene(), "--colour", "red"},             // unknown option
       {"regions", DefaultScene(), "--svg"},                       // option without its value

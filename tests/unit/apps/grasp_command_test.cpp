@@ -88,8 +88,8 @@ TEST_F(GraspCommandTest, FindsAPushGraspOfTheTabletopCanAndWritesACheckableActio
   EXPECT_FALSE(push["hand_profile"]["polygons"].empty());
   // The hand at capture is the start moved by d along the push direction.
   const double v = push["direction_rad"].get<double>(), d = push["distance_m"].get<double>();
-  EXPECT_NEAR(push["hand_at_capture"]["x"].get<double>(), push["hand_start"]["x"].get<double>() + d * std::cos(v), 1e-9);
-  EXPECT_NEAR(push["hand_at_capture"]["y"].get<double>(), push["hand_start"]["y"].get<double>() + d * std::sin(v), 1e-9);
+  EXPECT_NEAR(push["hand_at_end"]["x"].get<double>(), push["hand_start"]["x"].get<double>() + d * std::cos(v), 1e-9);
+  EXPECT_NEAR(push["hand_at_end"]["y"].get<double>(), push["hand_start"]["y"].get<double>() + d * std::sin(v), 1e-9);
   // The trajectory: joint names, increasing times, one value per joint.
   const nlohmann::json& tau = action["trajectory"];
   ASSERT_EQ(tau["joint_names"].size(), 7u);
