@@ -13,6 +13,7 @@
 #include <tbb/task_group.h>
 
 #include "geometry/errors/contract.hpp"
+#include "geometry/pose2.hpp"
 
 namespace pushgrasp::regions {
 
@@ -85,11 +86,44 @@ CaptureTrace MirroredTrace(const CaptureTrace& trace) {
     mirrored.x.push_back(-trace.x[i]);
     mirrored.top.push_back(trace.top[i]);
   }
+  // x -> -x and theta -> -theta: drift intervals flip, and an orientation theta.lo + t of the
+  // slice maps to -theta.lo - t, which is t' = width - t from the mirrored slice's lower end.
+  const double width = trace.theta.Width();
+  for (std::size_t i = trace.motion.size(); i-- > 0;) {
+    const SweptMotion& m = trace.motion[i];
+    mirrored.motion.push_back({-m.drift_hi, -m.drift_lo, width - m.theta_hi, width - m.theta_lo});
+  }
   mirrored.simulations = trace.simulations;
   return mirrored;
 }
 
 }  // namespace
+
+void SweptMotion::Extend(const SweptMotion& other) {
+  drift_lo = std::min(drift_lo, other.drift_lo);
+  drift_hi = std::max(drift_hi, other.drift_hi);
+  theta_lo = std::min(theta_lo, other.theta_lo);
+  theta_hi = std::max(theta_hi, other.theta_hi);
+}
+
+std::optional<SweptMotion> CaptureTrace::MotionOver(double x_lo, double x_hi) const {
+  if (motion.size() != x.size() || x.empty()) return std::nullopt;
+  // The last sample at or below x_lo and the first at or above x_hi bracket the interval.
+  const std::size_t first = static_cast<std::size_t>(
+      std::max<std::ptrdiff_t>(0, std::upper_bound(x.begin(), x.end(), x_lo) - x.begin() - 1));
+  const std::size_t last = std::min<std::size_t>(
+      x.size() - 1, static_cast<std::size_t>(std::lower_bound(x.begin(), x.end(), x_hi) - x.begin()));
+  std::optional<SweptMotion> merged;
+  for (std::size_t i = first; i <= last; ++i) {
+    if (top[i] == kNever) continue;
+    if (merged) {
+      merged->Extend(motion[i]);
+    } else {
+      merged = motion[i];
+    }
+  }
+  return merged;
+}
 
 BoxCapture::BoxCapture(const ObjectShape& shape, const HandGeometry& hand, double aperture,
                        const PushParameterRanges& ranges, const BoxCaptureOptions& options, PushAction action)
@@ -200,34 +234,50 @@ double BoxCapture::ThetaMargin() const {
   return options_.theta_margin ? *options_.theta_margin : shape_.BoundingRadius() * options_.theta_step / 2;
 }
 
-double BoxCapture::CaptureLine(double x, double theta) const {
+double BoxCapture::CaptureLine(double x, double theta) const { return SimulateLine(x, theta).top; }
+
+namespace {
+
+/// The motion from a start at (x, theta) to `pose` (absolute theta, unwrapped near the start).
+SweptMotion MotionTo(const mechanics::SimulatedPose& pose, double x, double theta) {
+  const double reached = theta + geometry::WrapAngle(pose.theta - theta);
+  return {std::min(0.0, pose.x - x), std::max(0.0, pose.x - x), std::min(theta, reached), std::max(theta, reached)};
+}
+
+}  // namespace
+
+BoxCapture::LineOutcome BoxCapture::SimulateLine(double x, double theta) const {
   // Start far enough in front that nothing touches; T = start height - travel at capture.
   const double far = hand_.finger_length + shape_.BoundingRadius() + 0.01;
   SimulationOptions sim = options_.simulation;
   sim.record_trajectory = action_ == PushAction::kSweep;  // every pose is checked
   sim.max_travel = far + options_.max_travel_after_contact;
   sim.max_travel_after_contact = options_.max_travel_after_contact;
-  double worst = INFINITY;
+  const LineOutcome never{kNever, {0, 0, theta, theta}};
+  LineOutcome worst{INFINITY, {0, 0, theta, theta}};
   for (const PushParameters& params : extremes_) {
     const SimulationResult r = SimulatePush(shape_, {0, x, far, theta}, profile_, params, sim);
     if (action_ == PushAction::kSweep) {
       // Kept: touched, not escaped or jammed, never more than SweepDrop() below the front line
       // from the first contact on, and driven by the flat front at the end.
-      if (!(r.outcome == PushOutcome::kMaxTravel && r.first_contact_travel < INFINITY)) return kNever;
+      if (!(r.outcome == PushOutcome::kMaxTravel && r.first_contact_travel < INFINITY)) return never;
       const RoundedSegment& surface = profile_.parts.front();
       const double lowest_allowed = surface.a.y() + surface.radius - SweepDrop();
       for (const mechanics::SimulatedPose& pose : r.trajectory) {
-        if (pose.travel >= r.first_contact_travel && LowestPointY(shape_, pose) < lowest_allowed) return kNever;
+        if (pose.travel < r.first_contact_travel) continue;
+        if (LowestPointY(shape_, pose) < lowest_allowed) return never;
+        worst.motion.Extend(MotionTo(pose, x, theta));
       }
-      if (!DrivenByFlatFront(shape_, r.final_pose, surface, SimulationMargin())) return kNever;
-      worst = std::min(worst, far - r.first_contact_travel);
+      if (!DrivenByFlatFront(shape_, r.final_pose, surface, SimulationMargin())) return never;
+      worst.motion.Extend(MotionTo(r.final_pose, x, theta));
+      worst.top = std::min(worst.top, far - r.first_contact_travel);
       continue;
     }
     if (r.outcome != PushOutcome::kCaptured ||
         r.capture_travel - r.first_contact_travel > options_.max_travel_after_contact) {
-      return kNever;
+      return never;
     }
-    worst = std::min(worst, far - r.capture_travel);
+    worst.top = std::min(worst.top, far - r.capture_travel);
   }
   return worst;
 }
@@ -249,18 +299,21 @@ BoxCapture::SliceLine BoxCapture::WorstOverSlice(double x, const ThetaInterval& 
   const int cells = std::max(1, static_cast<int>(std::ceil(theta.Width() / options_.theta_step - 1e-9)));
   auto grid_theta = [&](int k) { return k == 0 ? theta.lo : theta.lo + theta.Width() * k / cells; };
   std::vector<double> grid;
+  std::vector<SweptMotion> grid_motion;
   SliceLine result;
   if (options_.parallel_orientations) {
     // An uncaptured grid line makes the whole sample uncaptured (the serial run reaches it or
     // stops earlier): the other lines are then cancelled, and the count stays the upper bound.
     grid.assign(static_cast<std::size_t>(cells) + 1, INFINITY);
+    grid_motion.assign(grid.size(), SweptMotion{});
     tbb::task_group_context context;
     tbb::parallel_for(
         0, cells + 1,
         [&](int k) {
-          const double t = CaptureLine(x, grid_theta(k));
-          grid[static_cast<std::size_t>(k)] = t;
-          if (t == kNever) context.cancel_group_execution();
+          const LineOutcome line = SimulateLine(x, grid_theta(k));
+          grid[static_cast<std::size_t>(k)] = line.top;
+          grid_motion[static_cast<std::size_t>(k)] = line.motion;
+          if (line.top == kNever) context.cancel_group_execution();
         },
         context);
     result.lines = cells + 1;
@@ -270,16 +323,25 @@ BoxCapture::SliceLine BoxCapture::WorstOverSlice(double x, const ThetaInterval& 
     }
   }
   double lowest = INFINITY;
+  const auto Merge = [&](const SweptMotion& m) {
+    if (result.motion) {
+      result.motion->Extend(m);
+    } else {
+      result.motion = m;
+    }
+  };
   auto at = [&](double theta_k) {
     ++result.lines;
-    const double t = CaptureLine(x, theta_k);
-    lowest = std::min(lowest, t);
-    return t;
+    const LineOutcome line = SimulateLine(x, theta_k);
+    lowest = std::min(lowest, line.top);
+    Merge(line.motion);
+    return line.top;
   };
   auto at_grid = [&](int k) {
     if (grid.empty()) return at(grid_theta(k));
     const double t = grid[static_cast<std::size_t>(k)];
     lowest = std::min(lowest, t);
+    Merge(grid_motion[static_cast<std::size_t>(k)]);
     return t;
   };
   std::function<double(double, double, double, double)> worst_between = [&](double lo, double hi, double t_lo,
@@ -340,6 +402,14 @@ CaptureTrace BoxCapture::Trace(const ThetaInterval& theta) const {
     trace.x.push_back(sample.x);
     trace.top.push_back(sample.line.top);
     trace.simulations += sample.line.lines * static_cast<int>(extremes_.size());
+    // Only captured samples' lines: an uncaptured sample's x is outside the region.
+    SweptMotion motion;
+    if (sample.line.top > kNever && sample.line.motion) {
+      motion = *sample.line.motion;
+      motion.theta_lo -= theta.lo;
+      motion.theta_hi -= theta.lo;
+    }
+    trace.motion.push_back(motion);
   };
   for (std::size_t i = 0; i < grid.size(); ++i) {
     add(grid[i]);
@@ -380,7 +450,12 @@ PolygonSet BoxCapture::FrontRegion(const ThetaInterval& theta) const {
 
 double BoxCapture::SweepDrop() const { return kSweepDrop; }
 
-PolygonSet BoxCapture::SweepBandOuter(const ThetaInterval& theta, double tolerance) const {
+double BoxCapture::TurnMargin() const { return 2 * options_.theta_step; }
+
+double BoxCapture::DriftMargin() const { return options_.x_grid + shape_.BoundingRadius() * options_.theta_step; }
+
+PolygonSet BoxCapture::SweepBandOuter(const ThetaInterval& theta, double tolerance,
+                                      std::pair<double, double> centre_x) const {
   PUSHGRASP_REQUIRE(std::isfinite(tolerance) && tolerance > 0, "the contact tolerance must be finite and > 0");
   PUSHGRASP_REQUIRE(action_ == PushAction::kSweep, "the sweep band is a sweep's");
   const RoundedSegment& surface = profile_.parts.front();
@@ -397,8 +472,10 @@ PolygonSet BoxCapture::SweepBandOuter(const ThetaInterval& theta, double toleran
   for (double k = std::ceil(theta.lo / (M_PI / 2)); k * M_PI / 2 <= theta.hi; ++k)
     shallowest = std::min(shallowest, depth(k * M_PI / 2));
   const double reach = shape_.BoundingRadius() + surface.radius;
-  return PolygonSet::Rectangle({surface.a.x() - reach, front - SweepDrop() + shallowest - t},
-                               {surface.b.x() + reach, front + deepest + t});
+  const double x_lo = std::max(surface.a.x() - reach, centre_x.first - t);
+  const double x_hi = std::min(surface.b.x() + reach, centre_x.second + t);
+  if (!(x_lo < x_hi)) return {};
+  return PolygonSet::Rectangle({x_lo, front - SweepDrop() + shallowest - t}, {x_hi, front + deepest + t});
 }
 
 PolygonSet BoxCapture::SliceRegion(const CaptureTrace& trace, const PolygonSet& front, double distance) const {

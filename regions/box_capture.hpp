@@ -97,6 +97,17 @@ struct BoxCaptureOptions {
   bool parallel_orientations = true;
 };
 
+/// Sweeps: how kept boxes moved from their first contact to the end of the sweep, over every
+/// recorded pose, theta sample and parameter extreme of one lateral sample: the centre's
+/// sideways move x - x_start (sweep frame) and the orientation reached, measured from the
+/// slice's lower end (theta - theta.lo), each as an interval. Both intervals hold the start.
+struct SweptMotion {
+  double drift_lo = 0, drift_hi = 0;  ///< m
+  double theta_lo = 0, theta_hi = 0;  ///< rad
+  /// The smallest motion holding both.
+  void Extend(const SweptMotion& other);
+};
+
 /// T(x) on one slice at its x samples (increasing x); -infinity where some theta sample and
 /// parameter extreme is not captured.
 struct CaptureTrace {
@@ -104,6 +115,14 @@ struct CaptureTrace {
   std::vector<double> x;
   std::vector<double> top;  ///< T(x_i): worst over the theta samples and parameter extremes
   int simulations = 0;  ///< upper bound: a failing extreme ends a capture line early
+  /// Sweeps: motion[i] is how the kept lines simulated at x_i moved (SweptMotion; zero where a
+  /// line is not kept, and for push-grasps). A kept box starting between two samples moves
+  /// within their motions, widened by BoxCapture::DriftMargin() and TurnMargin(): this bounds
+  /// the touched band of a sweep by U (SweepCapture::TouchedBandOuter).
+  std::vector<SweptMotion> motion;
+  /// The motions of the captured samples in [x_lo, x_hi] and of the two samples bracketing it,
+  /// merged; nullopt if none of them is captured or the trace has no motions.
+  std::optional<SweptMotion> MotionOver(double x_lo, double x_hi) const;
 };
 
 /// The pushing action whose capture is traced (see the file comment).
@@ -130,6 +149,14 @@ class BoxCapture {
   /// T(x, theta), worst over the parameter extremes, by simulation (-infinity if any extreme
   /// escapes, jams or needs more than max_travel_after_contact).
   double CaptureLine(double x, double theta) const;
+  /// CaptureLine, and for a kept sweep line how it moved from the first contact to the end over
+  /// the extremes.
+  struct LineOutcome {
+    double top = 0;
+    /// Its theta interval absolute (theta itself for lines that are not kept sweeps).
+    SweptMotion motion;
+  };
+  LineOutcome SimulateLine(double x, double theta) const;
 
   /// Traces T over a slice (see the file comment). Lateral samples are simulated in parallel
   /// (TBB, on all cores): the grid, then each interval's bisection, and within each lateral
@@ -152,12 +179,23 @@ class BoxCapture {
   /// the front line and the line (it touches the surface, whose top is the front line), so the
   /// centre lies that point's depth above it (bounded over the slice); and a point touching the
   /// surface, so the centre lies within the bounding radius of the surface's x extent.
-  PolygonSet SweepBandOuter(const ThetaInterval& theta, double tolerance) const;
+  /// With `centre_x` (lo, hi), only the centres within it (an outer bound when every kept box's
+  /// centre is: SweepCapture takes U's x extent widened by the traces' drift).
+  PolygonSet SweepBandOuter(const ThetaInterval& theta, double tolerance,
+                            std::pair<double, double> centre_x = {-INFINITY, INFINITY}) const;
   /// Sweeps: how far below the front line a kept box's lowest point may go (m), 2 cm: a box
   /// tilted onto a rounded end hangs over it while it turns flush (a 0.2 x 0.15 m box at 0.2 rad
   /// by 11 mm), one sliding round an end hangs by more. It bounds how far behind the front
   /// line Volume(o, nu) of a sweep reaches.
   double SweepDrop() const;
+  /// Sweeps: what widens a trace's drift interval (CaptureTrace::MotionOver) to bound the drift
+  /// of every kept pose of its slice, not only of the traced lines (m): the lateral sampling
+  /// (x_grid: the drift of a line between two traced ones may exceed both) and the orientations
+  /// between the traced ones (the bounding radius times theta_step). Checked by simulating
+  /// region poses at interior parameters (capture_soundness_test.cpp).
+  double DriftMargin() const;
+  /// Sweeps: what widens a trace's theta interval, for the same reasons (rad): twice theta_step.
+  double TurnMargin() const;
 
   /// Margin subtracted from the top for the simulator's step error (m).
   double SimulationMargin() const;
@@ -184,6 +222,8 @@ class BoxCapture {
   struct SliceLine {
     double top = 0;  ///< worst T over the slice's theta samples (-infinity if one is not captured)
     int lines = 0;   ///< capture lines simulated for it
+    /// Sweeps: the motions of its kept lines merged (LineOutcome; absolute theta); empty: none.
+    std::optional<SweptMotion> motion;
   };
   /// The worst T at lateral offset x over the orientations of `theta` (see the file comment).
   SliceLine WorstOverSlice(double x, const ThetaInterval& theta) const;

@@ -11,6 +11,6 @@
 
 namespace pushgrasp::regions {
 
-inline constexpr int kCaptureModelVersion = 4;
+inline constexpr int kCaptureModelVersion = 5;
 
 }  // namespace pushgrasp::regions

@@ -102,12 +102,18 @@ std::string TraceProblem(const CaptureTrace& trace) {
     return "theta is not a finite interval lo < hi";
   }
   if (trace.simulations < 0) return "simulations is negative";
+  if (trace.motion.size() != trace.x.size()) return "x and motion differ in size";
   for (std::size_t i = 0; i < trace.x.size(); ++i) {
     if (!std::isfinite(trace.x[i])) return "sample " + std::to_string(i + 1) + ": x is not finite";
     if (i > 0 && !(trace.x[i - 1] < trace.x[i])) return "sample " + std::to_string(i + 1) + ": x is not increasing";
     const double t = trace.top[i];
     if (std::isnan(t) || t == std::numeric_limits<double>::infinity()) {
       return "sample " + std::to_string(i + 1) + ": top is NaN or +inf";
+    }
+    const SweptMotion& m = trace.motion[i];
+    if (!(m.drift_lo <= 0 && 0 <= m.drift_hi && m.theta_lo <= m.theta_hi) || !std::isfinite(m.drift_lo) ||
+        !std::isfinite(m.drift_hi) || !std::isfinite(m.theta_lo) || !std::isfinite(m.theta_hi)) {
+      return "sample " + std::to_string(i + 1) + ": the motion is not finite intervals with drift_lo <= 0 <= drift_hi";
     }
   }
   return {};
@@ -206,7 +212,11 @@ std::string TraceFileText(const std::string& inputs, const CaptureTrace& trace) 
   text += "theta " + Number(trace.theta.lo) + " " + Number(trace.theta.hi) + "\n";
   text += "simulations " + std::to_string(trace.simulations) + "\n";
   text += "samples " + std::to_string(trace.x.size()) + "\n";
-  for (std::size_t i = 0; i < trace.x.size(); ++i) text += Number(trace.x[i]) + " " + Number(trace.top[i]) + "\n";
+  for (std::size_t i = 0; i < trace.x.size(); ++i) {
+    const SweptMotion& m = trace.motion[i];
+    text += Number(trace.x[i]) + " " + Number(trace.top[i]) + " " + Number(m.drift_lo) + " " + Number(m.drift_hi) + " " +
+            Number(m.theta_lo) + " " + Number(m.theta_hi) + "\n";
+  }
   text += "checksum " + Hex64(Fnv1a64(text)) + "\n";
   return text;
 }
@@ -251,10 +261,21 @@ std::optional<TraceFile> ParseTraceFile(std::string_view text, std::string* prob
     return fail("expected " + std::to_string(*count) + " samples, found " + std::to_string(lines.size() - 6) + " lines");
   }
   for (std::size_t i = 6; i < lines.size(); ++i) {
-    const std::optional<std::pair<double, double>> sample = ReadPair(lines[i]);
-    if (!sample) return fail(at(i) + "expected 'X TOP'");
-    file.trace.x.push_back(sample->first);
-    file.trace.top.push_back(sample->second);
+    // X TOP DRIFT_LO DRIFT_HI THETA_LO THETA_HI: six numbers, one space apart.
+    std::vector<double> numbers;
+    std::string_view rest = lines[i];
+    bool ok = true;
+    while (ok && numbers.size() < 6) {
+      const std::size_t space = rest.find(' ');
+      const std::optional<double> value = ReadNumber(rest.substr(0, space));
+      ok = value.has_value() && (numbers.size() == 5) == (space == std::string_view::npos);
+      if (ok) numbers.push_back(*value);
+      rest = space == std::string_view::npos ? std::string_view() : rest.substr(space + 1);
+    }
+    if (!ok) return fail(at(i) + "expected 'X TOP DRIFT_LO DRIFT_HI THETA_LO THETA_HI'");
+    file.trace.x.push_back(numbers[0]);
+    file.trace.top.push_back(numbers[1]);
+    file.trace.motion.push_back({numbers[2], numbers[3], numbers[4], numbers[5]});
   }
   const std::string bad = TraceProblem(file.trace);
   if (!bad.empty()) return fail(bad);

@@ -12,7 +12,9 @@
 ///   theta <lo> <hi>                  the (representative) slice traced
 ///   simulations <n>                  simulations the trace took (informative)
 ///   samples <n>
-///   <x> <top>                        n lines: x increasing and finite, top finite or -inf
+///   <x> <top> <motion>               n lines: x increasing and finite, top finite or -inf, and
+///                                    the SweptMotion as drift_lo drift_hi theta_lo theta_hi
+///                                    (finite, drift_lo <= 0 <= drift_hi; 0 for push-grasps)
 ///   checksum <16 hex digits>         Fnv1a64 of every byte before this line
 ///
 /// and nothing after the checksum line's newline.

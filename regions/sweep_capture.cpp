@@ -1,5 +1,6 @@
 #include "regions/sweep_capture.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <mutex>
@@ -48,22 +49,33 @@ struct SweepCapture::Impl {
 
   const RoundedSegment& Surface() const { return profile.parts.front(); }
 
-  /// Boxes: the sweep band of every slice, `tolerance` thick; it depends on neither U nor
-  /// the distance, so it is built once per tolerance.
-  OuterRegion<frames::Sweep> BoxBand(double tolerance) const {
-    const std::lock_guard<std::mutex> lock(band_mutex);
-    auto found = bands.find(tolerance);
-    if (found != bands.end()) return found->second;
-    std::vector<Slice> slices;
-    for (const ThetaInterval& t : UniformSlicing(options.slices, false))
-      slices.push_back({t, box->capture().SweepBandOuter(t, tolerance)});
-    return bands.emplace(tolerance, OuterRegion<frames::Sweep>(SlicedRegion(std::move(slices)))).first->second;
+  /// Boxes: where U's kept poses can be on the surface: their centres' x range (U's x extent
+  /// moved by the drift traced around it on the slices U overlaps, widened by the drift margin)
+  /// and the slices of the capture's slicing they can turn into (those meeting the orientations
+  /// traced there, widened by the turn margin).
+  struct BandLimits {
+    std::pair<double, double> centre_x{INFINITY, -INFINITY};
+    std::vector<bool> slices;  ///< by index in UniformSlicing(options.slices)
+  };
+  BandLimits BoxLimits(const OuterRegion<frames::Sweep>& uncertainty_in_sweep) const;
+  /// Boxes: the sweep band on the limits' slices, `tolerance` thick, its centres' x within
+  /// `centre_x` (BoxCapture::SweepBandOuter).
+  OuterRegion<frames::Sweep> BoxBand(double tolerance, std::pair<double, double> centre_x,
+                                     const std::vector<bool>& slices) const {
+    std::vector<Slice> out;
+    const std::vector<ThetaInterval> slicing = UniformSlicing(options.slices, false);
+    for (std::size_t i = 0; i < slicing.size(); ++i) {
+      if (!slices[i]) continue;
+      PolygonSet xy = box->capture().SweepBandOuter(slicing[i], tolerance, centre_x);
+      if (!xy.IsEmpty()) out.push_back({slicing[i], std::move(xy)});
+    }
+    return OuterRegion<frames::Sweep>(SlicedRegion(std::move(out)));
   }
-  mutable std::mutex band_mutex;
-  mutable std::map<double, OuterRegion<frames::Sweep>> bands;
-  /// Boxes: TouchedFootprintOuter of the band, by tolerance.
+  /// Boxes: the footprint of the band on these slices with its centres at x = 0, by tolerance
+  /// and slices (the band's footprint for any x range is this swept along x).
+  PolygonSet BoxFootprintAtZero(double tolerance, const std::vector<bool>& slices) const;
   mutable std::mutex footprint_mutex;
-  mutable std::map<double, PolygonSet> footprints;
+  mutable std::map<std::pair<double, std::vector<bool>>, PolygonSet> footprints;
 
   CaptureRegion<frames::Sweep> RegionOn(double distance, const ThetaInterval& theta) const {
     PUSHGRASP_REQUIRE(std::isfinite(distance) && distance >= 0, "the sweep distance must be finite and >= 0");
@@ -201,10 +213,56 @@ SweepPosesAfterTravel SweepCapture::UncertaintyPartsAfter(const OuterRegion<fram
   return parts;
 }
 
+SweepCapture::Impl::BandLimits SweepCapture::Impl::BoxLimits(const OuterRegion<frames::Sweep>& uncertainty_in_sweep) const {
+  BandLimits limits;
+  const std::vector<ThetaInterval> slicing = UniformSlicing(options.slices, false);
+  limits.slices.assign(slicing.size(), false);
+  const geometry::Box2d extent = PositionBounds(uncertainty_in_sweep);
+  if (extent.IsEmpty()) return limits;
+  // The motions traced around U's x extent on each slice U overlaps; their orientations as
+  // absolute intervals. A slice without a kept sample there gives no bound: the whole band.
+  double drift_lo = 0, drift_hi = 0;
+  std::vector<ThetaInterval> reached;
+  bool bounded = true;
+  for (const ThetaInterval& t : slicing) {
+    const bool overlaps = std::any_of(uncertainty_in_sweep.slices().begin(), uncertainty_in_sweep.slices().end(),
+                                      [&](const Slice& s) { return t.lo <= s.theta.hi && s.theta.lo <= t.hi; });
+    if (!overlaps) continue;
+    const std::optional<SweptMotion> motion = box->Slice(t).first.MotionOver(extent.min.x(), extent.max.x());
+    if (!motion) {
+      bounded = false;
+      break;
+    }
+    drift_lo = std::min(drift_lo, motion->drift_lo);
+    drift_hi = std::max(drift_hi, motion->drift_hi);
+    reached.push_back({t.lo + motion->theta_lo, t.lo + motion->theta_hi});
+  }
+  if (!bounded) {
+    limits.centre_x = {-INFINITY, INFINITY};
+    limits.slices.assign(slicing.size(), true);
+    return limits;
+  }
+  const double widen = box->capture().DriftMargin();
+  limits.centre_x = {extent.min.x() + drift_lo - widen, extent.max.x() + drift_hi + widen};
+  // A band slice is needed if it meets a reached interval, widened by the turn margin, on the circle.
+  const double margin = box->capture().TurnMargin();
+  for (std::size_t i = 0; i < slicing.size(); ++i) {
+    for (const ThetaInterval& r : reached) {
+      for (const double shift : {-2 * M_PI, 0.0, 2 * M_PI}) {
+        if (slicing[i].lo <= r.hi + shift + margin && r.lo + shift - margin <= slicing[i].hi) limits.slices[i] = true;
+      }
+    }
+  }
+  return limits;
+}
+
 OuterRegion<frames::Sweep> SweepCapture::TouchedBandOuter(const OuterRegion<frames::Sweep>& uncertainty_in_sweep,
                                                           double tolerance) const {
   RequireTolerance(tolerance);
-  if (impl_->box) return impl_->BoxBand(tolerance);
+  if (impl_->box) {
+    const Impl::BandLimits limits = impl_->BoxLimits(uncertainty_in_sweep);
+    return impl_->BoxBand(tolerance, limits.centre_x, limits.slices);
+  }
   const geometry::Box2d extent = PositionBounds(uncertainty_in_sweep);
   if (extent.IsEmpty()) return {};
   const double r = impl_->shape.radius();
@@ -220,21 +278,35 @@ PolygonSet SweepCapture::TouchedFootprintOuter(const OuterRegion<frames::Sweep>&
     return band.IsEmpty() ? PolygonSet()
                           : band.Projection().DilatedByDisk(impl_->shape.BoundingRadius(), geometry::Bound::kOuter);
   }
-  const std::lock_guard<std::mutex> lock(impl_->footprint_mutex);
-  auto found = impl_->footprints.find(tolerance);
-  if (found != impl_->footprints.end()) return found->second;
+  const Impl::BandLimits limits = impl_->BoxLimits(uncertainty_in_sweep);
+  const std::pair<double, double> centre_x = limits.centre_x;
+  if (!(centre_x.first < centre_x.second)) return {};
+  const PolygonSet at_zero = impl_->BoxFootprintAtZero(tolerance, limits.slices);
+  // The band's x range, as SweepBandOuter clips it, and at_zero swept along it (both outer).
+  const RoundedSegment& surface = impl_->Surface();
+  const double reach = impl_->shape.BoundingRadius() + surface.radius;
+  const double lo = std::max(centre_x.first, surface.a.x() - reach), hi = std::min(centre_x.second, surface.b.x() + reach);
+  if (!(lo < hi) || at_zero.IsEmpty()) return {};
+  constexpr double kThin = 1e-9;  // the segment as a rectangle this thick
+  return at_zero.MinkowskiSum(PolygonSet::Rectangle({lo, -kThin}, {hi, kThin}));
+}
+
+PolygonSet SweepCapture::Impl::BoxFootprintAtZero(double tolerance, const std::vector<bool>& slices) const {
+  const std::lock_guard<std::mutex> lock(footprint_mutex);
+  auto found = footprints.find({tolerance, slices});
+  if (found != footprints.end()) return found->second;
   // Volume's footprint of the band (each slice's rectangle plus the footprint swept over the
   // slice), with the sweep frame taken as the world's: the band is in front of the surface, so
   // its footprints reach behind it only by how much the lowest point's depth varies in a slice.
-  PolygonSet area =
-      FootprintVolumeOuter(impl_->shape, impl_->BoxBand(tolerance).ChangedFrame(geometry::Pose2<frames::World, frames::Sweep>{}));
+  PolygonSet area = FootprintVolumeOuter(
+      shape, BoxBand(tolerance, {0.0, 0.0}, slices).ChangedFrame(geometry::Pose2<frames::World, frames::Sweep>{}));
   // When the union is convex its hull is the same set (checked exactly) with fewer vertices,
-  // and later containment tests take the convex fast path.
+  // and later containment tests and the Minkowski sum take the convex fast path.
   if (!area.IsEmpty()) {
     PolygonSet hull = area.ConvexHull();
     if (hull == area) area = std::move(hull);
   }
-  return impl_->footprints.emplace(tolerance, std::move(area)).first->second;
+  return footprints.emplace(std::make_pair(tolerance, slices), std::move(area)).first->second;
 }
 
 }  // namespace pushgrasp::regions

@@ -92,14 +92,17 @@ class SweepCapture {
   /// extent, full circle); boxes may turn and drift while they settle but stay on the front of
   /// the surface (what the traced region guarantees), so their band is every pose touching it
   /// with its lowest point at most BoxCapture::SweepDrop() below the front line, at every
-  /// orientation (BoxCapture::SweepBandOuter; built once per tolerance, independent of U).
+  /// orientation, with its centre within the traced drift of U along the surface: U's x extent
+  /// widened by the largest CaptureTrace::DriftOver U's x extent, on the slices U overlaps, plus
+  /// BoxCapture::DriftMargin() (BoxCapture::SweepBandOuter).
   OuterRegion<frames::Sweep> TouchedBandOuter(const OuterRegion<frames::Sweep>& uncertainty_in_sweep,
                                               double tolerance = 1e-4) const;
   /// Outer bound on the area the footprint covers at every pose of TouchedBandOuter (sweep
   /// frame; an outer bound, so it may be moved with the sweep frame). Cylinders: the band's
-  /// projection dilated by the radius. Boxes: FootprintVolumeOuter of the band, computed once per
-  /// tolerance and kept (thread-safe); a box's band has a slice per orientation, and uniting
-  /// them is the costly part of Volume(o, nu) during a sweep.
+  /// projection dilated by the radius. Boxes: FootprintVolumeOuter of the band with its centres
+  /// at x = 0, computed once per tolerance and kept (thread-safe; a box's band has a slice per
+  /// orientation, and uniting them is the costly part of Volume(o, nu) during a sweep), swept
+  /// along the band's x range (a Minkowski sum with a segment).
   PolygonSet TouchedFootprintOuter(const OuterRegion<frames::Sweep>& uncertainty_in_sweep,
                                    double tolerance = 1e-4) const;
 

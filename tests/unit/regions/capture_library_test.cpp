@@ -395,7 +395,8 @@ TEST(CaptureLibraryTest, DefaultCacheDirFollowsXdgThenHome) {
 // The file format and the key.
 
 CaptureTrace SampleTrace() {
-  return {{-0.3, 0.1}, {-0.12, 0.0, 0.12, 1.0 / 3}, {-std::numeric_limits<double>::infinity(), 0.1 + 0.2, -1e-300, 5e-324}, 42};
+  return {{-0.3, 0.1}, {-0.12, 0.0, 0.12, 1.0 / 3}, {-std::numeric_limits<double>::infinity(), 0.1 + 0.2, -1e-300, 5e-324}, 42,
+          {{0, 0, 0, 0}, {-0.1 - 0.2, 1e-3, 0.25, 0.5}, {0, 0, -1e-300, 0.1}, {-5e-324, 0, 0, 0}}};
 }
 
 TEST(CaptureTraceIoTest, Fnv1aMatchesTheReferenceValues) {
@@ -416,6 +417,13 @@ TEST(CaptureTraceIoTest, TraceFilesRoundTripExactly) {
   EXPECT_EQ(file->trace.x, trace.x);
   EXPECT_EQ(file->trace.top, trace.top) << "bit-identical, -inf included";
   EXPECT_EQ(file->trace.simulations, 42);
+  ASSERT_EQ(file->trace.motion.size(), trace.motion.size());
+  for (std::size_t i = 0; i < trace.motion.size(); ++i) {
+    const SweptMotion &a = file->trace.motion[i], &b = trace.motion[i];
+    EXPECT_EQ(std::vector<double>({a.drift_lo, a.drift_hi, a.theta_lo, a.theta_hi}),
+              std::vector<double>({b.drift_lo, b.drift_hi, b.theta_lo, b.theta_hi}))
+        << "sample " << i;
+  }
 }
 
 TEST(CaptureTraceIoTest, ParserRefusesEveryDamagedFile) {
@@ -444,6 +452,16 @@ TEST(CaptureTraceIoTest, ParserRefusesEveryDamagedFile) {
   bad.push_back({resealed_with("-0.12 -inf", "-0.12  -inf"), "two spaces"});
   bad.push_back({resealed_with("-0.12 -inf", "-0.12 -inf x"), "trailing text"});
   bad.push_back({resealed_with("theta -0.3 0.1", "theta 0.1 -0.3"), "empty slice"});
+  bad.push_back({resealed_with("0 0.30000000000000004 -0.30000000000000004 0.001", "0 0.30000000000000004 0.1 0.001"),
+                 "drift_lo above 0"});
+  bad.push_back({resealed_with("-0.30000000000000004 0.001 0.25 0.5", "-0.30000000000000004 0.001 0.5 0.25"),
+                 "theta interval reversed"});
+  bad.push_back({resealed_with("-0.30000000000000004 0.001 0.25 0.5", "-0.30000000000000004 0.001 0.25 inf"),
+                 "infinite theta"});
+  bad.push_back({resealed_with("-0.30000000000000004 0.001 0.25 0.5", "-0.30000000000000004 0.001 0.25"),
+                 "five numbers"});
+  bad.push_back({resealed_with("-0.30000000000000004 0.001 0.25 0.5", "-0.30000000000000004 0.001 0.25 0.5 1"),
+                 "seven numbers"});
   bad.push_back({resealed_with("pushgrasp capture trace", "pushgrasp capture trac"), "magic"});
   for (const auto& [text, what] : bad) EXPECT_FALSE(ParseTraceFile(text)) << what;
   EXPECT_TRUE(ParseTraceFile(Resealed(good))) << "resealing alone keeps a file good";

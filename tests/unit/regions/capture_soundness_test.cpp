@@ -385,6 +385,62 @@ TEST(CaptureSoundnessTest, BoxSweepNuHoldsSimulatedPosesAlongTheSweep) {
   EXPECT_EQ(outside, 0) << first;
 }
 
+// The touched band of a box sweep is bounded by U through the traced motions (where kept boxes
+// drift along the surface and which orientations they turn through: CaptureTrace::MotionOver,
+// widened by the drift and turn margins). The traces only simulate the parameter extremes; nu
+// must also hold the boxes pushed with friction and limit surfaces between them, started
+// anywhere in U: flush, tilted and turned, in the middle of the surface and near both ends.
+TEST(CaptureSoundnessTest, BoxSweepNuHoldsPosesAtInteriorParameters) {
+  const ObjectShape box = ObjectShape::Box(0.10, 0.06, 0.20);
+  const PushParameterRanges ranges = PushParameterRanges::Defaults(box);
+  const HandGeometry hand = Hand();
+  const double d = 0.2;
+  const SweepCapture sweep(box, hand, 0.16, ranges);
+  const PusherProfile profile = hand.SweepProfile(0.16);
+  struct UCase {
+    ThetaInterval theta;
+    double x;
+  };
+  std::vector<UCase> cases = {{{0.02, 0.08}, 0.015}, {{0.02, 0.08}, -0.03}, {{0.57, 0.63}, 0.06},
+                              {{1.02, 1.08}, 0.0},   {{-0.63, -0.57}, 0.08}};
+  cases.resize(BoxCases(cases.size()));
+  std::mt19937_64 rng(19);
+  int checked = 0, outside = 0, used = 0;
+  std::string first;
+  for (const UCase& c : cases) {
+    // U: a disk 1 cm across, as far out as the region of d holds it.
+    const CaptureRegion region = sweep.RegionOver(d, c.theta);
+    const PolygonSet at_x = region.region.Untyped().slices().front().xy.Intersection(
+        PolygonSet::Rectangle({c.x - 0.006, -1}, {c.x + 0.006, 1}));
+    if (at_x.IsEmpty()) continue;
+    const double y = (at_x.Bounds().min.y() + at_x.Bounds().max.y()) / 2;
+    const OuterRegion<frames::Sweep> u(SlicedRegion({{c.theta, PolygonSet::Disk({c.x, y}, 0.005, 32, Bound::kOuter)}}));
+    if (!CertainlyInside(u, sweep.RegionOver(d, c.theta).region)) continue;
+    ++used;
+    const std::vector<PosesAfterTravel<frames::Sweep>> nu = sweep.UncertaintyDuring(u, d, 10);
+    for (const Pose& pose : SamplePoses(u.Untyped(), 60, rng)) {
+      const PushParameters params{Uniform(rng, ranges.mu_lo, ranges.mu_hi), Uniform(rng, ranges.c_lo, ranges.c_hi)};
+      SimulationOptions options;
+      options.max_travel = d;
+      options.step = 1e-4;  // fixed steps, unlike the tracer's adaptive ones
+      const SimulationResult r = SimulatePush(box, {0, pose.x, pose.y, pose.theta}, profile, params, options);
+      for (const auto& step : nu) {
+        const SimulatedPose at = PoseAt(r, pose, step.travel);
+        ++checked;
+        if (!step.region.ContainsPose(kX_SP_Sweep * at.X_PO()) && outside++ < 5) {
+          first += "U at x " + std::to_string(c.x) + ", theta " + std::to_string(c.theta.lo) + ", mu " +
+                   std::to_string(params.mu) + ", c " + std::to_string(params.c) + ": travel " +
+                   std::to_string(step.travel) + ": (" + std::to_string(at.x) + ", " + std::to_string(at.y) + ", " +
+                   std::to_string(at.theta) + ")\n";
+        }
+      }
+    }
+  }
+  EXPECT_GE(used, static_cast<int>(cases.size()) - 1) << "the cases must lie in the regions";
+  EXPECT_GT(checked, 0);
+  EXPECT_EQ(outside, 0) << first;
+}
+
 /// The true capture set of a slice, by brute force on a grid of square cells (side h) over
 /// `window`: a cell counts as captured when the start at its centre is, at each of
 /// `orientations` angles spanning the slice (ends included), in front of the hand (a frictionless
