@@ -46,3 +46,15 @@ target_compile_definitions(action_bench PRIVATE PUSHGRASP_SOURCE_DATA_DIR="${PRO
 if(PUSHGRASP_BUILD_TESTS AND NOT PUSHGRASP_SANITIZE)
   add_test(NAME action_bench_smoke COMMAND action_bench --quick)
 endif()
+
+# The planners on the paper's figure scenes (Reconfigure, both action libraries, warm and cold
+# capture caches). The smoke run plans the lone can of tests/data and fails if the pushing planner
+# no longer finds its plan.
+add_executable(plan_bench plan_bench.cpp)
+target_link_libraries(plan_bench PRIVATE pushgrasp::planner pushgrasp::planner_io nlohmann_json::nlohmann_json
+  pushgrasp_warnings)
+target_compile_definitions(plan_bench PRIVATE PUSHGRASP_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+  PUSHGRASP_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
+if(PUSHGRASP_BUILD_TESTS AND NOT PUSHGRASP_SANITIZE)
+  add_test(NAME plan_bench_smoke COMMAND plan_bench --quick)
+endif()

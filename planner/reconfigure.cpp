@@ -143,6 +143,7 @@ class Search {
         }
         return SubPlan{{std::move(step)}, *from_home.action, std::move(all_objects)};
       }
+      if (TimedOut()) return std::nullopt;
       // Line 10: vol = Volume(robot, tau) + Volume(o, nu), needed from here on only.
       const WorkspaceVolume vol = ArmVolume(action, go_to).Union(NuVolume(object, action));
       // Lines 15-16.
@@ -178,6 +179,8 @@ class Search {
     }
     return std::nullopt;
   }
+
+  Clock::time_point deadline() const { return deadline_; }
 
   bool TimedOut() {
     if (Clock::now() >= deadline_) timed_out_ = true;
@@ -330,12 +333,17 @@ Plan Reconfigure(ActionEnvironment& env, const std::string& goal_object, const R
   plan.planner = options.planner;
   plan.seed = options.seed;
   const std::uint64_t saved_seed = env.options().go_to.seed;
+  const std::optional<Clock::time_point> saved_deadline = env.options().deadline;
   Search search(env, goal_object, options, plan);
+  // The actions stop at the deadline too (ActionOptions::deadline), so a search under way does
+  // not overrun the limit.
+  env.mutable_options().deadline = search.deadline();
   // The initial call: G = the goal object's stable poses, nothing in the NGR, move and avoid
   // empty, and any final arm configuration.
   std::optional<SubPlan> found =
       search.Step(goal_object, GoalSpec{env.supports(), {}}, WorkspaceVolume(), {}, {}, std::nullopt, 0, "");
   env.mutable_options().go_to.seed = saved_seed;
+  env.mutable_options().deadline = saved_deadline;
   if (found) {
     plan.status = PlanStatus::kFound;
     plan.steps = std::move(found->steps);

@@ -55,7 +55,9 @@ struct ReconfigureOptions {
   /// The action library's order for objects moved out of an NGR (the paper's: push-grasp and
   /// sweep before pickup; a push-grasp is skipped for them, see the file comment).
   std::vector<ActionKind> order = {ActionKind::kPushGrasp, ActionKind::kSweep, ActionKind::kPickUp};
-  double time_limit_s = 60;  ///< wall time, checked before every action search
+  /// Wall time: checked before every action search and, through ActionOptions::deadline, at
+  /// every candidate inside one and by the motion planner.
+  double time_limit_s = 60;
   std::uint64_t seed = 1;    ///< for every random choice (GoTo's motion planner)
   /// Called before every action search with what it is about to search (e.g. "planning step 1:
   /// sweep of 'box'"); empty: silent.

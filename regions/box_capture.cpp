@@ -551,8 +551,17 @@ std::shared_ptr<BoxCaptureSlices::Once<T>> BoxCaptureSlices::EntryOf(
 }
 
 PolygonSet BoxCaptureSlices::Region(const ThetaInterval& theta, double distance) const {
+  const std::tuple<long long, long long, double> key{std::llround(theta.lo * 1e9), std::llround(theta.hi * 1e9),
+                                                     distance};
+  {
+    const std::lock_guard<std::mutex> lock(regions_mutex_);
+    const auto found = regions_.find(key);
+    if (found != regions_.end()) return found->second;
+  }
   const auto [trace, front] = Slice(theta);
-  return capture_.SliceRegion(trace, front, distance);
+  PolygonSet region = capture_.SliceRegion(trace, front, distance);
+  const std::lock_guard<std::mutex> lock(regions_mutex_);
+  return regions_.emplace(key, std::move(region)).first->second;
 }
 
 }  // namespace pushgrasp::regions

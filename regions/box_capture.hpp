@@ -56,6 +56,7 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <tuple>
 #include <vector>
 
 #include "regions/capture_region.hpp"
@@ -272,7 +273,8 @@ class BoxCaptureSlices {
   explicit BoxCaptureSlices(BoxCapture capture, std::shared_ptr<const CaptureTraceStore> store = nullptr)
       : capture_(std::move(capture)), store_(std::move(store)) {}
 
-  /// The inner polygon of the region for push distance d on slice `theta`.
+  /// The inner polygon of the region for push distance d on slice `theta`; kept per slice and
+  /// distance (searches ask for the same few distances on every candidate).
   PolygonSet Region(const ThetaInterval& theta, double distance) const;
   /// The trace and front region of slice `theta` (from the caches, mirrored where needed).
   std::pair<CaptureTrace, PolygonSet> Slice(const ThetaInterval& theta) const;
@@ -302,6 +304,9 @@ class BoxCaptureSlices {
   mutable std::mutex mutex_;
   mutable std::map<long long, std::shared_ptr<Once<CaptureTrace>>> traces_;
   mutable std::map<long long, std::shared_ptr<Once<PolygonSet>>> fronts_;
+  /// Region() by slice (its ends in nanoradians) and distance.
+  mutable std::mutex regions_mutex_;
+  mutable std::map<std::tuple<long long, long long, double>, PolygonSet> regions_;
 };
 
 }  // namespace pushgrasp::regions

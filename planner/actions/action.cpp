@@ -22,6 +22,7 @@ std::string ToString(ActionStatus status) {
     case ActionStatus::kNoIk: return "no IK";
     case ActionStatus::kCollidesWithAvoid: return "collides with avoidVol";
     case ActionStatus::kNoPath: return "no path";
+    case ActionStatus::kTimeLimit: return "time limit reached";
   }
   return "unknown";
 }

@@ -35,9 +35,10 @@ enum class ActionStatus {
   kNoIk,              ///< no arm configuration for some hand pose of the path
   kCollidesWithAvoid, ///< Volume(robot, tau) or Volume(o, nu) meets avoidVol or the static scene
   kNoPath,            ///< GoTo: the motion planner found no path
+  kTimeLimit,         ///< the search stopped at ActionOptions::deadline
 };
 /// "succeeded", "no aperture fits", "not liftable", "not capturable", "not in the goal region", "no IK",
-/// "collides with avoidVol", "no path".
+/// "collides with avoidVol", "no path", "time limit reached".
 std::string ToString(ActionStatus status);
 
 /// One configuration of tau, at a time (s) from the action's start.

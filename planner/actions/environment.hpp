@@ -8,10 +8,12 @@
 /// sweep frame (sweeps); the arm's tool frame is tied to the hand frame by ToolPoseOfHand.
 
 #include <Eigen/Geometry>
-#include <map>
 #include <algorithm>
+#include <chrono>
+#include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -53,6 +55,9 @@ struct ActionOptions {
   int ik_attempts = 3;             ///< IK solutions tried per hand roll for a path clear of the static scene
   robot::CartesianPathOptions path;
   robot::GoToOptions go_to;
+  /// When set, a search gives up at its first candidate after this time (kTimeLimit), and a
+  /// GoTo plans for no longer than what is left: how Reconfigure keeps its time limit.
+  std::optional<std::chrono::steady_clock::time_point> deadline;
 };
 
 /// An object as the actions see it.

@@ -185,6 +185,14 @@ ActionResult GoTo(const ActionEnvironment& env, const Eigen::VectorXd& q_start, 
   request.valid = [&world](const Eigen::VectorXd& q) { return world.Valid(q); };
   robot::GoToOptions options = env.options().go_to;
   options.resolution = world.Resolution();
+  if (const auto& deadline = env.options().deadline) {
+    const double left = std::chrono::duration<double>(*deadline - Clock::now()).count();
+    if (left <= 0) {
+      result.Fail(ActionStatus::kTimeLimit, "GoTo" + carrying + ": the time limit was reached");
+      return result;
+    }
+    options.time_limit = std::min(options.time_limit, left);
+  }
   start = Clock::now();
   const robot::GoToResult plan = robot::PlanGoTo(request, options);
   result.times.planning_ms += MsSince(start);

@@ -8,6 +8,7 @@
 
 #include "planner/actions/action_world.hpp"
 #include "planner/actions/hand_path.hpp"
+#include "planner/actions/internal/search_support.hpp"
 #include "planner/actions/push_grasp.hpp"
 #include "planner/actions/scene_environment.hpp"
 #include "regions/goal_region.hpp"
@@ -32,6 +33,7 @@ int Progress(ActionStatus status) {
     case ActionStatus::kNoIk: return 1;
     case ActionStatus::kCollidesWithAvoid: return 2;
     case ActionStatus::kNoPath: return 3;
+    case ActionStatus::kTimeLimit: return 5;
     default: return 4;
   }
 }
@@ -170,6 +172,10 @@ ActionResult SearchPickUp(const ActionEnvironment& env, const std::string& objec
   int ik_tried = 0, transits = 0;
   for (const Candidate& candidate : candidates) {
     if (ik_tried >= search.max_ik || transits >= search.max_transits) break;
+    if (internal::PastDeadline(options)) {
+      failed(ActionStatus::kTimeLimit, internal::DeadlineReason(ik_tried));
+      break;
+    }
     const regions::SupportSurface& support = goal.supports[candidate.support];
     const std::string where = "placement (" + std::to_string(candidate.X_WH.x) + ", " +
                               std::to_string(candidate.X_WH.y) + ") turned " +

@@ -192,6 +192,11 @@ ActionResult SearchGrasp(const ActionEnvironment& env, const std::string& object
       const double reach = aperture / 2 + hand.finger_radius + object.shape.BoundingRadius();
       for (double offset : internal::LateralOffsets(0, -aperture, aperture, options.lateral_step)) {
         if (u_box0.min.x() - offset <= -reach || u_box0.max.x() - offset >= reach) continue;
+        if (internal::PastDeadline(options)) {
+          log.Failed(ActionStatus::kTimeLimit, internal::DeadlineReason(result.times.candidates));
+          log.Into(result);
+          return result;
+        }
         ++result.times.candidates;
         const std::string where =
             internal::DirectionName(direction.angle) + ", aperture " + Metres(aperture) + ", offset " + Metres(offset);

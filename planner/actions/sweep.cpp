@@ -66,11 +66,21 @@ GoalAreas GoalAreasOf(const ObjectState& object, double support_z, const GoalSpe
 }
 
 /// CertainlyInGoal's test (environment.hpp) of footprints given in frame F (X_WF): on a support of
-/// G and clear of the NGR, with G's areas moved into F instead of the footprints into the world. A rigid map is an exact bijection, so the decision is the
-/// same; G's areas have a few vertices, a box's touched footprints thousands.
+/// G and clear of the NGR. Whichever side has fewer vertices is moved (a rigid map is an exact
+/// bijection, so the decision is the same): a box's touched footprints or G's areas, whose NGR
+/// grows to thousands of vertices as the plan's volumes add up.
 bool FootprintsInGoalIn(const PolygonSet& footprints_in_f, const geometry::RigidTransform2& X_WF,
                         const GoalAreas& goal) {
   if (footprints_in_f.IsEmpty()) return true;
+  std::size_t goal_vertices = goal.ngr.NumVertices();
+  for (const PolygonSet& support : goal.supports) goal_vertices += support.NumVertices();
+  if (footprints_in_f.NumVertices() < goal_vertices) {
+    const PolygonSet footprints = footprints_in_f.Transformed(X_WF);
+    if (!goal.ngr.IsEmpty() && goal.ngr.Intersects(footprints)) return false;
+    for (const PolygonSet& support : goal.supports)
+      if (support.Contains(footprints)) return true;
+    return false;
+  }
   const geometry::RigidTransform2 X_FW = X_WF.Inverse();
   if (!goal.ngr.IsEmpty() && goal.ngr.Transformed(X_FW).Intersects(footprints_in_f)) return false;
   for (const PolygonSet& support : goal.supports)
@@ -137,17 +147,24 @@ ActionResult Sweep(const ActionEnvironment& env, const std::string& object_name,
   const double slice_slack = object.shape.IsRotationallySymmetric() ? 0 : object.shape.BoundingRadius() * slice_width;
   for (const internal::Direction& direction : directions) {
     const double back_off = std::max(0.0, options.back_off_margin - direction.lowest) + slice_slack;
+    // U in the sweep frame at the estimate, once per direction (the rotation is the costly
+    // part); the offsets only translate it.
+    const SweepPose X_WS0{object.estimate.x(), object.estimate.y(), geometry::WrapAngle(direction.angle - M_PI / 2)};
+    const regions::OuterRegion<frames::Sweep> u_at_estimate = object.uncertainty.ChangedFrame(X_WS0.Inverse());
     bool direction_unreachable = false;
     for (double offset : internal::LateralOffsets((front_lo + front_hi) / 2, front_lo, front_hi, options.lateral_step)) {
       if (direction_unreachable) break;
+      if (internal::PastDeadline(options)) {
+        log.Failed(ActionStatus::kTimeLimit, internal::DeadlineReason(result.times.candidates));
+        log.Into(result);
+        return result;
+      }
       ++result.times.candidates;
       const std::string where = internal::DirectionName(direction.angle) + ", offset " + Metres(offset);
       // The estimate at (offset, back_off) in the sweep frame.
-      const SweepPose X_WS = SweepPose{object.estimate.x(), object.estimate.y(),
-                                       geometry::WrapAngle(direction.angle - M_PI / 2)} *
-                             geometry::Pose2<frames::Sweep, frames::Sweep>{-offset, -back_off, 0};
+      const SweepPose X_WS = X_WS0 * geometry::Pose2<frames::Sweep, frames::Sweep>{-offset, -back_off, 0};
       Clock::time_point start = Clock::now();
-      const regions::OuterRegion<frames::Sweep> u_in_sweep = object.uncertainty.ChangedFrame(X_WS.Inverse());
+      const regions::OuterRegion<frames::Sweep> u_in_sweep = u_at_estimate.Translated({offset, back_off});
       // Only the slices U overlaps are needed (boxes trace slices when first asked for).
       regions::ThetaInterval thetas{M_PI, -M_PI};
       for (const regions::Slice& slice : u_in_sweep.slices()) {

@@ -34,11 +34,20 @@ int Progress(ActionStatus status) {
     case ActionStatus::kNotInGoal: return 2;
     case ActionStatus::kNoIk: return 3;
     case ActionStatus::kCollidesWithAvoid: return 4;
+    case ActionStatus::kTimeLimit: return 6;  // says why the search ended, whatever came before
     default: return 5;
   }
 }
 
 }  // namespace
+
+bool PastDeadline(const ActionOptions& options) {
+  return options.deadline && std::chrono::steady_clock::now() >= *options.deadline;
+}
+
+std::string DeadlineReason(int candidates) {
+  return "the time limit was reached after " + std::to_string(candidates) + " candidates";
+}
 
 void FailureLog::Failed(ActionStatus status, std::string reason) {
   // For people debugging a scene: every refused candidate, when PUSHGRASP_TRACE_CANDIDATES is set.

@@ -26,6 +26,12 @@ std::string DirectionName(double angle);
 
 /// Keeps the most informative failure of a search (a later test failing says more: the
 /// ActionStatus order) and the candidate with the fewest penetrated objects.
+/// Whether the options' deadline (ActionOptions::deadline) has passed.
+bool PastDeadline(const ActionOptions& options);
+
+/// The reason of a search stopped at the deadline after `candidates` candidates.
+std::string DeadlineReason(int candidates);
+
 class FailureLog {
  public:
   FailureLog(ActionStatus first, std::string reason) : status_(first), reason_(std::move(reason)) {}

@@ -98,6 +98,21 @@ TEST(ReconfigureTest, ReportsTheTimeLimit) {
   EXPECT_THROW(Reconfigure(env, "can", options), std::invalid_argument);
 }
 
+// The time limit holds within 10 % although the search is inside an action when it runs out:
+// the actions stop at the deadline too. Unlimited, this search takes over a minute.
+TEST(ReconfigureTest, HonoursTheTimeLimitWithinTenPercent) {
+  ActionEnvironment env = Environment(kTestData + "/scenes/reconfigure/can_behind_can.yaml");
+  for (const double limit : {2.0, 5.0}) {
+    ReconfigureOptions options;
+    options.time_limit_s = limit;
+    const Plan plan = Reconfigure(env, "can", options);
+    EXPECT_EQ(plan.status, PlanStatus::kTimeLimit) << Describe(plan);
+    EXPECT_LE(plan.planning_time_s, 1.1 * limit) << Describe(plan);
+    EXPECT_GE(plan.planning_time_s, limit) << Describe(plan);
+    EXPECT_FALSE(env.options().deadline) << "the environment's deadline is restored";
+  }
+}
+
 // One object in the way: the goal can sits in a pocket of fixed boxes open towards the robot,
 // and a second can stands in its mouth. Every push-grasp of the goal goes through the second can,
 // so the plan picks it up and puts it out of the way first: two steps, in execution order the
