@@ -325,6 +325,26 @@ class Search {
 
 }  // namespace
 
+std::vector<std::string> MonotonicityProblems(const Plan& plan) {
+  std::vector<std::string> problems;
+  for (std::size_t k = 0; k < plan.steps.size(); ++k) {
+    const std::string& object = plan.steps[k].action.object;
+    for (std::size_t j = k + 1; j < plan.steps.size(); ++j) {
+      if (plan.steps[j].action.object == object)
+        problems.push_back(Quoted(object) + " is acted on twice (steps " + std::to_string(k + 1) + " and " +
+                           std::to_string(j + 1) + ")");
+    }
+    if (k + 1 == plan.steps.size()) continue;
+    const bool cleared = std::any_of(plan.steps.begin() + static_cast<std::ptrdiff_t>(k) + 1, plan.steps.end(),
+                                     [&](const PlanStep& later) { return Contains(later.clears, object); });
+    if (!cleared) {
+      problems.push_back(Quoted(object) + " is moved (step " + std::to_string(k + 1) +
+                         ") but no later step's volumes penetrated it");
+    }
+  }
+  return problems;
+}
+
 Plan Reconfigure(ActionEnvironment& env, const std::string& goal_object, const ReconfigureOptions& options) {
   options.Validate();
   env.Object(goal_object);  // throws for an unknown object

@@ -117,6 +117,10 @@ struct Plan {
   int steps_tried = 0;  ///< action searches run
 };
 
+/// What breaks monotonicity in a found plan (empty: none): an object acted on twice, or an object
+/// moved (any step but the last) that no later step's volumes penetrated (`clears`).
+std::vector<std::string> MonotonicityProblems(const Plan& plan);
+
 /// Plans the grasp of `goal_object` (with G = its stable poses, nothing placed) and everything
 /// it needs moved first. The GoTos draw from seeds derived from options.seed (set in env's GoTo
 /// options while planning, restored after). Throws std::invalid_argument for an unknown object

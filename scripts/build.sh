@@ -14,10 +14,11 @@ if [ "${1:-}" = "--sanitize" ]; then
   # -O1 keeps CGAL usable under the sanitizers; NDEBUG stays off so CGAL's own checks run too,
   # and so do ours: PUSHGRASP_EXPENSIVE_CHECKS (CheckInvariants() after every region operation)
   # is built and run only here. Clang, because libFuzzer comes with it: one sanitizer build serves
-  # the tests and the fuzz targets, each fuzzed for 30 s (CI's 45-minute budget).
+  # the tests and the fuzz targets, each fuzzed for 30 s (CI's 45-minute budget). No benchmarks:
+  # their smoke runs are Release-only, so building them here would only cost CI minutes.
   flags=(-DCMAKE_CXX_COMPILER=clang++-14 -DPUSHGRASP_FUZZ=ON -DPUSHGRASP_FUZZ_SECONDS=30
          -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" -DPUSHGRASP_SANITIZE=ON
-         -DPUSHGRASP_EXPENSIVE_CHECKS=ON -DPUSHGRASP_WERROR=ON)
+         -DPUSHGRASP_EXPENSIVE_CHECKS=ON -DPUSHGRASP_WERROR=ON -DPUSHGRASP_BUILD_BENCH=OFF)
 fi
 
 cmake -S . -B "$build_dir" -G Ninja "${flags[@]}" >/dev/null

@@ -45,10 +45,10 @@ std::string Join(const std::vector<std::string>& names) {
   return text;
 }
 
-/// Every step through the action library's independent re-checks; the problems, each prefixed
-/// with its step.
+/// The plan's monotonicity, and every step through the action library's independent re-checks;
+/// the problems, each prefixed with its step.
 std::vector<std::string> VerifyPlan(const planner::ActionEnvironment& env, const Plan& plan) {
-  std::vector<std::string> problems;
+  std::vector<std::string> problems = planner::MonotonicityProblems(plan);
   const auto add = [&](const std::string& what, const planner::Verification& v) {
     for (const std::string& problem : v.problems) problems.push_back(what + ": " + problem);
   };
@@ -210,7 +210,8 @@ int RunPlan(const PlanArguments& args, std::ostream& out, std::ostream& err) {
 
   PrintPlan(scene, plan, out);
   if (plan.status == planner::PlanStatus::kFound) {
-    out << "verified: every step passed the action library's re-check (VerifyAction, VerifyPickUp, VerifyGoTo) ["
+    out << "verified: monotone, and every step passed the action library's re-check (VerifyAction, VerifyPickUp, "
+           "VerifyGoTo) ["
         << Fixed(verify_s, 1) << " s]\n";
   }
   if (const std::string cache = CacheSummary(*library); !cache.empty()) out << cache << "\n";

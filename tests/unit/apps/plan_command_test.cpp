@@ -58,7 +58,7 @@ TEST_F(PlanCommandTest, PlansALoneCanAndWritesACheckablePlan) {
   const fs::path out = dir_ / "lone";
   ASSERT_EQ(Run({kLoneCan.string()}, out), kExitOk) << err_.str() << out_.str();
   EXPECT_NE(out_.str().find("1. push-grasp of 'can'"), std::string::npos) << out_.str();
-  EXPECT_NE(out_.str().find("verified: every step passed"), std::string::npos) << out_.str();
+  EXPECT_NE(out_.str().find("verified: monotone, and every step passed"), std::string::npos) << out_.str();
   const nlohmann::json plan = ReadJson(out / "plan.json");
   EXPECT_EQ(plan["status"], "found");
   EXPECT_EQ(plan["planner"], "pushing");

@@ -119,6 +119,26 @@ TEST(ReconfigureTest, HonoursTheTimeLimitWithinTenPercent) {
 // deeper one first, each passing the action library's re-check against what it had to avoid.
 // (PickUp only: sweeping the can out of the pocket fails, the arm meets the table, and takes
 // 40 s of the search.)
+// Monotonicity as MonotonicityProblems checks it: each object acted on once, and every moved
+// object penetrated by a later step's volumes.
+TEST(ReconfigureTest, MonotonicityProblemsNameObjectsMovedTwiceOrForNothing) {
+  Plan plan;
+  plan.status = PlanStatus::kFound;
+  PlanStep box, can;
+  box.action.object = "box";
+  can.action.object = "can";
+  can.clears = {"box"};
+  plan.steps = {box, can};
+  EXPECT_TRUE(MonotonicityProblems(plan).empty());
+  plan.steps.back().clears.clear();
+  ASSERT_EQ(MonotonicityProblems(plan).size(), 1u);
+  EXPECT_EQ(MonotonicityProblems(plan)[0], "'box' is moved (step 1) but no later step's volumes penetrated it");
+  plan.steps = {box, box, can};
+  plan.steps.back().clears = {"box"};
+  ASSERT_EQ(MonotonicityProblems(plan).size(), 1u);
+  EXPECT_EQ(MonotonicityProblems(plan)[0], "'box' is acted on twice (steps 1 and 2)");
+}
+
 TEST(ReconfigureTest, MovesTheCanInTheWayFirst) {
   ActionEnvironment env = Environment(kTestData + "/scenes/reconfigure/can_behind_can.yaml");
   ReconfigureOptions options;
@@ -140,8 +160,9 @@ TEST(ReconfigureTest, MovesTheCanInTheWayFirst) {
   EXPECT_EQ(last.clears, std::vector<std::string>{"blocker"});
   EXPECT_TRUE(first.clears.empty());
   EXPECT_EQ(first.avoided, std::vector<std::string>{"can"});
-  // Monotone: each object is acted on once.
+  // Monotone: each object is acted on once, and the moved one was in the grasp's way.
   EXPECT_NE(first.action.object, last.action.object);
+  for (const std::string& problem : MonotonicityProblems(plan)) ADD_FAILURE() << problem;
   // The GoTo after the first step ends where the grasp starts; the plan starts at home.
   ASSERT_TRUE(first.go_to);
   EXPECT_TRUE(first.go_to->trajectory.back().q.isApprox(last.action.trajectory.front().q, 1e-9));
