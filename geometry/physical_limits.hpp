@@ -86,8 +86,9 @@ inline constexpr double kMinCaptureTolerance = 1e-5;
 inline constexpr double kMaxCaptureTolerance = 1e-2;
 
 /// The longest side of a box whose sweep capture region is traced (m): the tracer's cost grows
-/// with the box (README, "Limits": 37 s of CPU time at 0.2 m, over 7 minutes at 1 m).
-inline constexpr double kMaxSweptBoxSize = 0.2;
+/// with the box (README, "Limits"), and boxes too large to grasp (over 0.216 m for the shipped
+/// hand) are the ones swept.
+inline constexpr double kMaxSweptBoxSize = 0.3;
 
 // Scenes: masses, support surfaces and static obstacles (planner/io/scene_file.hpp). ---------
 

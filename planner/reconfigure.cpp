@@ -191,7 +191,11 @@ class Search {
   const std::optional<FailedStep>& failed_step() const { return failed_step_; }
 
  private:
-  static std::string Name(ActionKind kind) { return ToString(kind); }
+  /// The action as messages name it: the baseline's grasp is a direct grasp.
+  std::string Name(ActionKind kind) const {
+    if (kind == ActionKind::kPushGrasp && options_.planner == PlannerKind::kPickAndPlace) return "direct-grasp";
+    return ToString(kind);
+  }
 
   static std::string Join(const std::vector<std::string>& parts, const std::string& separator = ", ") {
     std::string text;
@@ -234,7 +238,7 @@ class Search {
       case ActionKind::kGoTo:
         break;  // refused by Validate
     }
-    plan_.time_by_action[Name(kind)] += std::chrono::duration<double>(Clock::now() - start).count();
+    plan_.time_by_action[ToString(kind)] += std::chrono::duration<double>(Clock::now() - start).count();
     ++plan_.steps_tried;
     return result;
   }
@@ -243,7 +247,7 @@ class Search {
     env_.mutable_options().go_to.seed = NextSeed();
     const Clock::time_point start = Clock::now();
     ActionResult result = GoTo(env_, from, to, avoid);
-    plan_.time_by_action[Name(ActionKind::kGoTo)] += std::chrono::duration<double>(Clock::now() - start).count();
+    plan_.time_by_action[ToString(ActionKind::kGoTo)] += std::chrono::duration<double>(Clock::now() - start).count();
     return result;
   }
 

@@ -6,7 +6,8 @@
 #
 #   scripts/precompute_captures.sh          what is shipped today: the juice box of
 #                                           data/scenes/tabletop.yaml, push-grasp at 0.16 m and sweep,
-#                                           and the cereal box's sweep
+#                                           the cereal box's sweep, and the sweeps of the figure
+#                                           scenes' boxes (the regression cases plan with them)
 #   scripts/precompute_captures.sh --all    every box of every scene in data/scenes, every aperture
 #
 # PUSHGRASP=path/to/pushgrasp overrides the binary (default: build/bin/pushgrasp).
@@ -30,6 +31,8 @@ if [ "${1:-}" = "--all" ]; then
 else
   "$bin" precompute "$root/data/scenes/tabletop.yaml" --cache "$fresh" --no-shipped --object juice_box --aperture 0.16
   "$bin" precompute "$root/data/scenes/tabletop.yaml" --cache "$fresh" --no-shipped --object cereal_box --action sweep
+  # The paper's figure scenes: their large boxes and the dumbbell are only swept.
+  "$bin" precompute "$root/data/scenes/fig7_shelf.yaml" --cache "$fresh" --no-shipped --object big_box --action sweep
 fi
 
 mkdir -p "$out"

@@ -19,4 +19,10 @@ function(pushgrasp_regression_case name)
             --out "${CMAKE_CURRENT_BINARY_DIR}/${name}")
 endfunction()
 
-# (the cases follow with the scenes)
+# The paper's figure scenes (data/scenes/fig*.yaml), each with both planners.
+pushgrasp_regression_case(fig1_table_pushing SCENE data/scenes/fig1_table.yaml)
+pushgrasp_regression_case(fig1_table_pick_and_place SCENE data/scenes/fig1_table.yaml)
+pushgrasp_regression_case(fig7_shelf_pushing SCENE data/scenes/fig7_shelf.yaml)
+pushgrasp_regression_case(fig7_shelf_pick_and_place SCENE data/scenes/fig7_shelf.yaml)
+pushgrasp_regression_case(fig8_uncertainty_pushing SCENE data/scenes/fig8_uncertainty.yaml)
+pushgrasp_regression_case(fig8_uncertainty_pick_and_place SCENE data/scenes/fig8_uncertainty.yaml)

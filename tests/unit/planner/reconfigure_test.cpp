@@ -80,7 +80,7 @@ TEST(ReconfigureTest, PickAndPlaceFindsNoCertainDirectGraspOfAnUncertainCan) {
   EXPECT_EQ(plan.status, PlanStatus::kNoPlan) << Describe(plan);
   EXPECT_TRUE(plan.steps.empty());
   EXPECT_NE(plan.failure.find("could not grasp 'can'"), std::string::npos) << plan.failure;
-  EXPECT_NE(plan.failure.find("push-grasp: "), std::string::npos) << plan.failure;
+  EXPECT_NE(plan.failure.find("direct-grasp: not capturable"), std::string::npos) << plan.failure;
   EXPECT_EQ(plan.planner, PlannerKind::kPickAndPlace);
 }
 
