@@ -33,6 +33,7 @@ else
   "$bin" precompute "$root/data/scenes/tabletop.yaml" --cache "$fresh" --no-shipped --object cereal_box --action sweep
   # The paper's figure scenes: their large boxes and the dumbbell are only swept.
   "$bin" precompute "$root/data/scenes/fig7_shelf.yaml" --cache "$fresh" --no-shipped --object big_box --action sweep
+  "$bin" precompute "$root/data/scenes/fig1_table.yaml" --cache "$fresh" --no-shipped --object dumbbell --action sweep
 fi
 
 mkdir -p "$out"

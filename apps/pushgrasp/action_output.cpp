@@ -133,7 +133,8 @@ PolygonSet SweptFootprint(const planner::ActionEnvironment& env, const planner::
 void DrawSupportsAndObstacles(const planner::ActionEnvironment& env, const planner::Scene& scene,
                               geometry::SvgDocument& svg) {
   const geometry::SvgStyle support = Style("#f2efe6", 1.0, "#8c7b5a", 1.0);
-  const geometry::SvgStyle obstacle = Style("#969696", 0.8, "#404040", 1.0);
+  // Light: a shelf's ceiling, seen from above, covers everything under it.
+  const geometry::SvgStyle obstacle = Style("#969696", 0.25, "#404040", 1.0);
   for (const regions::SupportSurface& s : env.supports()) svg.AddPolygons(s.area.ToDoubles(), support);
   for (const planner::SceneObstacle& o : scene.obstacles) {
     std::vector<Vec2> projected;

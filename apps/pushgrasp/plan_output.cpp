@@ -260,7 +260,7 @@ geometry::SvgDocument DrawPlanStep(const PlanRun& run, std::size_t k) {
     svg.AddLegendEntry(label, style);
     ++rows;
   };
-  legend("NGR of this step (outer): what later steps' arm and objects sweep", s.ngr);
+  if (!step.goal.ngr.IsEmpty()) legend("NGR of this step (outer): what later steps' arm and objects sweep", s.ngr);
   legend("U of " + Quoted(action.object) + " (outer; positions of its centre)", s.uncertainty);
   if (action.push) {
     const planner::PushChoice& p = *action.push;
@@ -285,8 +285,10 @@ geometry::SvgDocument DrawPlanStep(const PlanRun& run, std::size_t k) {
     for (const std::string& name : step.clears) names += (names.empty() ? "" : ", ") + Quoted(name);
     legend("in this step's way, moved first: " + names, s.cleared);
   }
-  legend("where the objects moved before this step end", s.moved_to);
-  legend("the other objects: Volume(i, U(i)) (outer) and estimates", s.volume);
+  const bool earlier_moves = std::any_of(plan.steps.begin(), plan.steps.begin() + static_cast<std::ptrdiff_t>(k),
+                                         [&](const PlanStep& earlier) { return earlier.action.object != action.object; });
+  if (earlier_moves) legend("where the objects moved before this step end", s.moved_to);
+  if (env.objects().size() > 1) legend("the other objects: Volume(i, U(i)) (outer) and estimates", s.volume);
   ReserveLegendBand(rows, kPictureWidthPx, kPictureMargin, svg);
   const int for_step = ClearedFor(plan, k);
   std::string title = run.scene->name + ", step " + std::to_string(k + 1) + " of " + std::to_string(plan.steps.size()) +

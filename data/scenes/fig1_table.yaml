@@ -1,13 +1,16 @@
-# The default scene, after the paper's Fig. 1: a red can to grasp behind a box too large for the
-# hand (0.26 x 0.24 m), with a dumbbell too heavy to lift (6 kg; the arm lifts 4) on the table.
-# The pushing planner sweeps the box 0.26 m to the right, out of the way of the can's
-# push-grasp, then push-grasps the can. (The paper's plan also moves the dumbbell; with the
-# dumbbell in the box's way no plan is found yet: README, "Open".) Format: planner/README.md.
+# The default scene, the paper's Fig. 1: a red can to grasp at the back of a table, behind a box
+# too large for the hand (0.26 x 0.24 m, wider than the largest aperture either way); a dumbbell
+# too heavy to lift (6 kg, over the arm's 4 kg payload) lies to the right of the box, where the
+# box must go. The pushing planner plans backwards: the push-grasp of the can needs the box moved;
+# the box can only be swept to the right (the arm reaches sweeps towards +x), into the dumbbell's
+# place; so it first sweeps the dumbbell away (up and to the right, along its length), then
+# sweeps the box to the right, then push-grasps the can. The table (1.4 x 0.9 m) extends further
+# right of the robot than left, to leave room for the dumbbell. Format: planner/README.md.
 name: fig1_table
 support:
   name: table
   height: 0.75
-  polygon: [[-0.7, -0.45], [0.7, -0.45], [0.7, 0.45], [-0.7, 0.45]]
+  polygon: [[-0.55, -0.45], [0.85, -0.45], [0.85, 0.45], [-0.55, 0.45]]
 objects:
   - name: red_can
     type: cylinder
@@ -28,8 +31,8 @@ objects:
     type: box
     dimensions: [0.25, 0.08, 0.08]
     pose:
-      position: [0.45, 0.33, 0.75]
-      yaw: 0.0                      # lying on its side at the back right
+      position: [0.48, -0.08, 0.75]
+      yaw: 0.7
     sigma: [0.005, 0.005, 0.02]
     mass: 6.0
 goal:

@@ -1,7 +1,8 @@
 # Scene cases with a known outcome (README.md): one folder per case holding expected.yaml, and
 # the scene either beside it (scene.yaml) or named here (a scene of data/scenes the README uses).
 # Each case runs as ctest `regression.<name>`: `pushgrasp plan SCENE --expect expected.yaml`,
-# with its files written to the build tree.
+# with its files written to the build tree and its own capture cache there (the shipped traces
+# are read as well; what they lack is traced once per build tree, never read from the user's cache).
 function(pushgrasp_regression_case name)
   cmake_parse_arguments(CASE "" "SCENE" "" ${ARGN})
   set(folder "${CMAKE_CURRENT_SOURCE_DIR}/${name}")
@@ -16,7 +17,7 @@ function(pushgrasp_regression_case name)
   endforeach()
   add_test(NAME regression.${name}
     COMMAND pushgrasp plan "${scene}" --expect "${folder}/expected.yaml"
-            --out "${CMAKE_CURRENT_BINARY_DIR}/${name}")
+            --out "${CMAKE_CURRENT_BINARY_DIR}/${name}" --cache "${CMAKE_CURRENT_BINARY_DIR}/capture_cache")
 endfunction()
 
 # The paper's figure scenes (data/scenes/fig*.yaml), each with both planners.
