@@ -145,7 +145,8 @@ class Search {
       }
       if (TimedOut()) return std::nullopt;
       // Line 10: vol = Volume(robot, tau) + Volume(o, nu), needed from here on only.
-      const WorkspaceVolume vol = ArmVolume(action, go_to).Union(NuVolume(object, action));
+      const WorkspaceVolume vol =
+          WorkspaceVolume::UnionOf({ArmVolume(action, go_to), HandProfileVolume(object, action), NuVolume(object, action)});
       // Lines 15-16.
       const WorkspaceVolume ngr_next = ngr.Union(vol);
       std::vector<std::string> avoid_next = avoid;
@@ -289,6 +290,26 @@ class Search {
           RegionVolume(object, action.nu[k].region, action.kind == ActionKind::kPickUp && k + 1 == action.nu.size()));
     }
     return WorkspaceVolume::UnionOf(parts);
+  }
+
+  /// The hand's planar pushing profile (palm and fingers at the push's aperture, which the arm's
+  /// meshes do not hold) swept over the approach and the push or sweep, from the pushing height
+  /// to the lift: where the fingers go, which an object moved earlier must not be left in.
+  WorkspaceVolume HandProfileVolume(const ObjectState& object, const Action& action) const {
+    if (!action.push) return {};
+    const PushChoice& push = *action.push;
+    const ActionOptions& options = env_.options();
+    const double pushing_z = env_.PushingHeight(object.support), r = env_.hand().finger_radius;
+    const double z0 = pushing_z - r, z1 = pushing_z + r + options.lift_height;
+    const std::vector<geometry::PolygonSet> pieces = PushGraspProfilePiecesOuter(env_.hand(), push.aperture);
+    if (action.kind == ActionKind::kSweep && push.sweep_start) {
+      // In the sweep frame, whose +y is the sweep's direction.
+      const geometry::RigidTransform2 X_SH = SweepFrameInHand(env_.hand(), push.aperture).Inverse().ToExact();
+      std::vector<geometry::PolygonSet> in_sweep;
+      for (const geometry::PolygonSet& piece : pieces) in_sweep.push_back(piece.Transformed(X_SH));
+      return SweptAlongYOuter(in_sweep, push.sweep_start->ToExact(), -options.approach_distance, push.distance, z0, z1);
+    }
+    return SweptProfileOuter(pieces, push.hand_start, -options.approach_distance, push.distance, z0, z1);
   }
 
   /// Volume(robot, tau) of the action and the GoTo after it; a pickup's arm carries the object

@@ -23,6 +23,7 @@ endfunction()
 # The paper's figure scenes (data/scenes/fig*.yaml), each with both planners.
 pushgrasp_regression_case(fig1_table_pushing SCENE data/scenes/fig1_table.yaml)
 pushgrasp_regression_case(fig1_table_pick_and_place SCENE data/scenes/fig1_table.yaml)
+pushgrasp_regression_case(fig6_clutter_pushing SCENE data/scenes/fig6_clutter.yaml)
 pushgrasp_regression_case(fig7_shelf_pushing SCENE data/scenes/fig7_shelf.yaml)
 pushgrasp_regression_case(fig7_shelf_pick_and_place SCENE data/scenes/fig7_shelf.yaml)
 pushgrasp_regression_case(fig8_uncertainty_pushing SCENE data/scenes/fig8_uncertainty.yaml)
