@@ -126,7 +126,10 @@ std::vector<std::string> UnmetExpectations(const PlanExpectation& expected, cons
     std::sort(got.begin(), got.end());
     if (want != got) unmet.push_back("moves: expected " + Join(*expected.moves) + ", the plan moves " + Join(moved));
   }
-  for (const auto& [object, kind] : expected.moved_by) {
+  for (const auto& entry : expected.moved_by) {
+    // Named copies: Clang 14 cannot capture structured bindings in the lambda below.
+    const std::string& object = entry.first;
+    const ActionKind kind = entry.second;
     const auto step = std::find_if(plan.steps.begin(), plan.steps.end(),
                                    [&](const PlanStep& s) { return s.action.object == object; });
     if (step == plan.steps.end() || step + 1 == plan.steps.end()) {
